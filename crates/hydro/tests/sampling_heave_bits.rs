@@ -14,6 +14,16 @@
 //! its own points). The issue 9 job moved by at most 8.9e-16 from the first
 //! three (rows of `SEAKEEP_JOB_DUMP`), and its largest difference from the
 //! exact sweep went from 2.9e-5 to 7.6e-6 with the quintics.
+//!
+//! Re-recorded (issue 9 point 8, speed of the section solves and the model
+//! build): the multipole least squares sums its Householder dot products
+//! in four partial sums (vectorised; rounding-level changes), the conformal
+//! fit's normal equations are formed by column dot products and it stops
+//! at the documented F decrease of 1e-7 (was 1e-10), with the full-weight
+//! step kept once the tangent steps fail. The issue 9 job moved by at most
+//! 2.0e-6 (one Wigley station whose fit now converges instead of stopping
+//! at 40 iterations); its difference from the exact sweep is unchanged
+//! (7.6e-6).
 
 use hydro::coupled::*;
 use hydro::{Hull, WigleyVariant};
@@ -74,8 +84,8 @@ fn heave_sampling_results_are_unchanged_bit_for_bit() {
 }
 
 const EXPECTED: [u64; 4] = [
-    0x3e9ef35ac073f853,
-    0xf42686000e496c60,
-    0x58b9a9c443090502,
-    0xd2b685970505186d,
+    0xf1e04116aa81c00f,
+    0xc912b242561cadcf,
+    0xaf2a217dea462c12,
+    0xb0f2e0333d56227b,
 ];

@@ -55,7 +55,11 @@
 //!   squared distances F); small μ is the tangent-distance (Gauss–Newton)
 //!   step, much faster near the solution. μ starts at 0.1, is divided by 4
 //!   after a step that lowers F (down to 1e-3) and multiplied by 4 after one
-//!   that does not (which is then rejected), as in Levenberg–Marquardt. Both
+//!   that does not (which is then rejected), as in Levenberg–Marquardt; once
+//!   a full-weight step succeeds after a rejected one, the rest of that N
+//!   keeps μ = 1 (on some stations the tangent steps keep failing, and
+//!   alternating would waste every other iteration: a Wigley III station
+//!   took 40 iterations without converging, now 29 to convergence). Both
 //!   steps have the same fixed points (residuals normal to the curve).
 //!   **Converged** when an accepted step lowers F by less than
 //!   [`FIT_CONVERGENCE`] = 1e-7 of F, or a full-weight step does not lower
@@ -514,7 +518,7 @@ pub const MAX_FIT_ITERATIONS: usize = 40;
 /// The fit for one N has converged when an accepted iteration lowers the
 /// weighted sum of squared distances F by less than this fraction of F (or
 /// F is below (1e-13 B)² per unit weight).
-pub const FIT_CONVERGENCE: f64 = 1e-10;
+pub const FIT_CONVERGENCE: f64 = 1e-7;
 
 /// Largest distance of a chord of the sampled mapped curve from the curve
 /// (at its mid-angle) in the deviation, relative to the beam: 2e-6, so that
@@ -1119,8 +1123,11 @@ impl Problem {
             }
             // normal equations by Cholesky (N − 1 ≤ 15 well-scaled
             // columns); SVD only if they are numerically singular
-            let ata = a.tr_mul(&a);
-            let atb = a.tr_mul(&rhs);
+            let ata = gram(&a);
+            let atb = nalgebra::DVector::from_iterator(
+                free,
+                (0..free).map(|p| dot(a.column(p).as_slice(), rhs.as_slice())),
+            );
             let x = match nalgebra::linalg::Cholesky::new(ata) {
                 Some(ch) if ch.l_dirty().diagonal().iter().all(|d| *d > 1e-8) => ch.solve(&atb),
                 _ => a.svd(true, true).solve(&rhs, 1e-13).ok()?,
@@ -1196,6 +1203,8 @@ impl Problem {
         let mut f = self.objective(&cur, &psi);
         let mut mu = 0.1;
         let mut converged = false;
+        let mut rejected = false;
+        let mut full_only = false;
         let mut it = 0;
         while it < MAX_FIT_ITERATIONS {
             it += 1;
@@ -1213,7 +1222,15 @@ impl Problem {
                 cur = next;
                 psi = psi_next;
                 f = f_next;
-                mu = (0.25 * mu).max(MU_MIN);
+                // once a full-weight step succeeds after a rejected tangent
+                // step, the rest of this N keeps the full weight (the
+                // tangent steps fail here; alternating between them would
+                // waste every other iteration)
+                full_only |= mu >= 1.0 && rejected;
+                if !full_only {
+                    mu = (0.25 * mu).max(MU_MIN);
+                }
+                rejected = false;
                 if decrease <= FIT_CONVERGENCE * f {
                     converged = true;
                     break;
@@ -1225,12 +1242,43 @@ impl Problem {
                 break;
             } else {
                 mu = (4.0 * mu).min(1.0);
+                rejected = true;
             }
         }
         *c = cur;
         self.psi = psi;
         (it, converged)
     }
+}
+
+/// Σ aᵢbᵢ with four partial sums (lanes of the same index mod 4), so that
+/// the loop vectorises.
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let mut acc = [0.0; 4];
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    for (x, y) in ca.zip(cb) {
+        for l in 0..4 {
+            acc[l] += x[l] * y[l];
+        }
+    }
+    let tail: f64 = ra.iter().zip(rb).map(|(x, y)| x * y).sum();
+    (acc[0] + acc[2]) + (acc[1] + acc[3]) + tail
+}
+
+/// AᵀA of a (column-major) matrix by column dot products ([`dot`]),
+/// symmetric by construction.
+fn gram(a: &nalgebra::DMatrix<f64>) -> nalgebra::DMatrix<f64> {
+    let n = a.ncols();
+    let mut g = nalgebra::DMatrix::<f64>::zeros(n, n);
+    for p in 0..n {
+        for q in p..n {
+            let v = dot(a.column(p).as_slice(), a.column(q).as_slice());
+            g[(p, q)] = v;
+            g[(q, p)] = v;
+        }
+    }
+    g
 }
 
 /// The basis of the mapped point: x = Σ c_k gx[k], y = Σ c_k gy[k] at ψ

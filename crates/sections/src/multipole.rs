@@ -912,6 +912,21 @@ struct Sequence {
 /// columns per pass over v. Each column's dot product vᵀc is summed in row
 /// order, as one column at a time would, so the result does not depend on
 /// the blocking.
+/// Σ aᵢbᵢ with four partial sums (lanes of the same index mod 4), so that
+/// the loop vectorises.
+fn dot4(a: &[f64], b: &[f64]) -> f64 {
+    let mut acc = [0.0; 4];
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    for (x, y) in ca.zip(cb) {
+        for l in 0..4 {
+            acc[l] += x[l] * y[l];
+        }
+    }
+    let tail: f64 = ra.iter().zip(rb).map(|(x, y)| x * y).sum();
+    (acc[0] + acc[2]) + (acc[1] + acc[3]) + tail
+}
+
 fn reflect_columns(hv: &[f64], beta: f64, rest: &mut [f64], np: usize, j: usize) {
     let len = hv.len();
     let mut r = rest;
@@ -926,27 +941,54 @@ fn reflect_columns(hv: &[f64], beta: f64, rest: &mut [f64], np: usize, j: usize)
             &mut c2[j..j + len],
             &mut c3[j..j + len],
         );
-        let (mut d0, mut d1, mut d2, mut d3) = (0.0, 0.0, 0.0, 0.0);
-        for i in 0..len {
-            let h = hv[i];
-            d0 += h * c0[i];
-            d1 += h * c1[i];
-            d2 += h * c2[i];
-            d3 += h * c3[i];
+        // four dot products, each with four partial sums (lanes of the
+        // same index mod 4) so that the loop vectorises
+        let mut acc = [[0.0; 4]; 4];
+        let whole = len - len % 4;
+        for ((((h, x0), x1), x2), x3) in hv[..whole]
+            .chunks_exact(4)
+            .zip(c0[..whole].chunks_exact(4))
+            .zip(c1[..whole].chunks_exact(4))
+            .zip(c2[..whole].chunks_exact(4))
+            .zip(c3[..whole].chunks_exact(4))
+        {
+            for l in 0..4 {
+                acc[0][l] += h[l] * x0[l];
+                acc[1][l] += h[l] * x1[l];
+                acc[2][l] += h[l] * x2[l];
+                acc[3][l] += h[l] * x3[l];
+            }
         }
-        let (f0, f1, f2, f3) = (beta * d0, beta * d1, beta * d2, beta * d3);
-        for i in 0..len {
+        let mut d = [0.0; 4];
+        for (dc, a) in d.iter_mut().zip(&acc) {
+            *dc = (a[0] + a[2]) + (a[1] + a[3]);
+        }
+        for i in whole..len {
             let h = hv[i];
-            c0[i] -= f0 * h;
-            c1[i] -= f1 * h;
-            c2[i] -= f2 * h;
-            c3[i] -= f3 * h;
+            d[0] += h * c0[i];
+            d[1] += h * c1[i];
+            d[2] += h * c2[i];
+            d[3] += h * c3[i];
+        }
+        let [d0, d1, d2, d3] = d;
+        let (f0, f1, f2, f3) = (beta * d0, beta * d1, beta * d2, beta * d3);
+        for ((((h, x0), x1), x2), x3) in hv
+            .iter()
+            .zip(c0.iter_mut())
+            .zip(c1.iter_mut())
+            .zip(c2.iter_mut())
+            .zip(c3.iter_mut())
+        {
+            *x0 -= f0 * h;
+            *x1 -= f1 * h;
+            *x2 -= f2 * h;
+            *x3 -= f3 * h;
         }
         r = tail;
     }
     for col in r.chunks_exact_mut(np) {
         let col = &mut col[j..j + len];
-        let dot: f64 = hv.iter().zip(col.iter()).map(|(p, q)| p * q).sum();
+        let dot = dot4(hv, col);
         let f = beta * dot;
         for (c, p) in col.iter_mut().zip(hv) {
             *c -= f * p;
@@ -967,7 +1009,7 @@ fn sequence(sys: &System, b: f64, k: f64) -> Result<Sequence, SectionError> {
     for j in 0..nt {
         let (done, rest) = m.split_at_mut((j + 1) * np);
         let hv = &mut done[j * np + j..];
-        let norm = hv.iter().map(|v| v * v).sum::<f64>().sqrt();
+        let norm = dot4(hv, hv).sqrt();
         if !(norm.is_finite() && norm > 1e-300) {
             return Err(SectionError::NoConvergence {
                 what: "multipole least squares",
@@ -977,7 +1019,7 @@ fn sequence(sys: &System, b: f64, k: f64) -> Result<Sequence, SectionError> {
         let alpha = if hv[0] > 0.0 { -norm } else { norm };
         // v = x − α e1, stored in place; β = 2/(vᵀv)
         hv[0] -= alpha;
-        let vtv: f64 = hv.iter().map(|v| v * v).sum();
+        let vtv = dot4(hv, hv);
         reflect_columns(hv, 2.0 / vtv, rest, np, j);
         diag[j] = alpha;
     }
