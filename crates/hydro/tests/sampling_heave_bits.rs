@@ -84,8 +84,8 @@ fn heave_sampling_results_are_unchanged_bit_for_bit() {
 }
 
 const EXPECTED: [u64; 4] = [
-    0xf1e04116aa81c00f,
-    0xc912b242561cadcf,
-    0xaf2a217dea462c12,
-    0xb0f2e0333d56227b,
+    0x30921f4bccf8b374,
+    0x38c64ae528dbf988,
+    0x0bd948868019beb0,
+    0x9c2910112b222e40,
 ];

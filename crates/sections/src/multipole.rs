@@ -907,13 +907,9 @@ struct Sequence {
     residual_rms: f64,
 }
 
-/// Applies the Householder reflector I − β v vᵀ (v = `hv`, acting on rows
-/// `j..np`) to every column of `rest` (column-major, `np` rows each), four
-/// columns per pass over v. Each column's dot product vᵀc is summed in row
-/// order, as one column at a time would, so the result does not depend on
-/// the blocking.
-/// Σ aᵢbᵢ with four partial sums (lanes of the same index mod 4), so that
-/// the loop vectorises.
+/// Σ aᵢbᵢ with four partial sums (lanes of the same index mod 4, summed as
+/// (l0 + l2) + (l1 + l3)), then the remainder in order, so that the loop
+/// vectorises ([`reflect_columns`] sums its blocked columns the same way).
 fn dot4(a: &[f64], b: &[f64]) -> f64 {
     let mut acc = [0.0; 4];
     let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
@@ -923,9 +919,17 @@ fn dot4(a: &[f64], b: &[f64]) -> f64 {
             acc[l] += x[l] * y[l];
         }
     }
-    let tail: f64 = ra.iter().zip(rb).map(|(x, y)| x * y).sum();
-    (acc[0] + acc[2]) + (acc[1] + acc[3]) + tail
+    let mut sum = (acc[0] + acc[2]) + (acc[1] + acc[3]);
+    for (x, y) in ra.iter().zip(rb) {
+        sum += x * y;
+    }
+    sum
 }
+
+/// Applies the Householder reflector I − β v vᵀ (v = `hv`, acting on rows
+/// `j..np`) to every column of `rest` (column-major, `np` rows each), four
+/// columns per pass over v. Each column's dot product vᵀc is summed as
+/// [`dot4`] sums it, so the result does not depend on the blocking.
 
 fn reflect_columns(hv: &[f64], beta: f64, rest: &mut [f64], np: usize, j: usize) {
     let len = hv.len();
