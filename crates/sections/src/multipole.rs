@@ -910,7 +910,8 @@ struct Sequence {
 /// Σ aᵢbᵢ with four partial sums (lanes of the same index mod 4, summed as
 /// (l0 + l2) + (l1 + l3)), then the remainder in order, so that the loop
 /// vectorises ([`reflect_columns`] sums its blocked columns the same way).
-fn dot4(a: &[f64], b: &[f64]) -> f64 {
+#[inline]
+pub(crate) fn dot4(a: &[f64], b: &[f64]) -> f64 {
     let mut acc = [0.0; 4];
     let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
     let (ra, rb) = (ca.remainder(), cb.remainder());
@@ -931,7 +932,7 @@ fn dot4(a: &[f64], b: &[f64]) -> f64 {
 /// columns per pass over v. Each column's dot product vᵀc is summed as
 /// [`dot4`] sums it, so the result does not depend on the blocking.
 
-fn reflect_columns(hv: &[f64], beta: f64, rest: &mut [f64], np: usize, j: usize) {
+pub(crate) fn reflect_columns(hv: &[f64], beta: f64, rest: &mut [f64], np: usize, j: usize) {
     let len = hv.len();
     let mut r = rest;
     while r.len() >= 4 * np {
@@ -1291,7 +1292,9 @@ fn exp_ei_and_exp(w: Complex64) -> (Complex64, Complex64) {
         }
         let sum = acc * w;
         return (
-            e_mw * (Complex64::new(EULER_GAMMA, 0.0) + w.ln() + sum),
+            // ln w = ln|w| + i arg w, with the |w| already at hand (the
+            // same expressions as Complex64::ln, bit for bit)
+            e_mw * (Complex64::new(EULER_GAMMA, 0.0) + Complex64::new(r.ln(), w.arg()) + sum),
             e_mw,
         );
     }

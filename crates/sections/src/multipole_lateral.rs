@@ -203,7 +203,7 @@ use num_complex::Complex64;
 
 use crate::conformal::{ConformalForm, MAX_COEFFICIENTS};
 use crate::green::wave_principal_value;
-use crate::multipole::{XI_MAX, XI_MIN};
+use crate::multipole::{XI_MAX, XI_MIN, dot4, reflect_columns};
 use crate::{ContourPotential, LateralCoefficients, LewisForm, SectionError};
 
 /// Convergence tolerance between successive truncations (absolute on the
@@ -1167,7 +1167,7 @@ fn sequence(
     for j in 0..nt {
         let (done, rest) = a.split_at_mut((j + 1) * np);
         let hv = &mut done[j * np + j..];
-        let norm = hv.iter().map(|v| v * v).sum::<f64>().sqrt();
+        let norm = dot4(hv, hv).sqrt();
         if !(norm.is_finite() && norm > 1e-300) {
             return Err(SectionError::NoConvergence {
                 what: "lateral multipole least squares",
@@ -1176,18 +1176,17 @@ fn sequence(
         }
         let alpha = if hv[0] > 0.0 { -norm } else { norm };
         hv[0] -= alpha;
-        let vtv: f64 = hv.iter().map(|v| v * v).sum();
+        let vtv = dot4(hv, hv);
         let beta = 2.0 / vtv;
+        // the remaining basis columns four at a time, vectorised dot
+        // products (the heave side's kernel)
+        reflect_columns(hv, beta, rest, np, j);
         let reflect = |col: &mut [f64]| {
-            let dot: f64 = hv.iter().zip(col.iter()).map(|(p, q)| p * q).sum();
-            let f = beta * dot;
+            let f = beta * dot4(hv, col);
             for (c, p) in col.iter_mut().zip(hv.iter()) {
                 *c -= f * p;
             }
         };
-        for c2 in rest.chunks_exact_mut(np) {
-            reflect(&mut c2[j..]);
-        }
         reflect(&mut eu[j..]);
         reflect(&mut ev[j..]);
         reflect(&mut e2[j..]);
