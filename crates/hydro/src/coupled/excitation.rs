@@ -192,32 +192,45 @@ pub(crate) fn weighted_potential_sum(potential: &ContourPotential, weights: &[f6
 
 /// K_FK, K1 and K15 of a half contour in one pass ([`froude_krylov_kernel`]
 /// and [`longitudinal_kernels`] together, for the coupled sweep): one
-/// complex exponential E = e^{kz + iky sin μ} per contour point, shared by
-/// the three kernels. K_FK is [`froude_krylov_kernel`] bit for bit (the
-/// same expressions); K1 and K15 are the exact segment integrals instead of
-/// the 3-point Gauss rule of [`longitudinal_kernels`] (they agree to
-/// rounding-level quadrature error, ~1e-13 relative on the hulls checked).
+/// complex exponential E = e^{kz + iky sin μ} per contour point (a real one
+/// e^{kz} for sin μ = 0), shared by the three kernels. K_FK is
+/// [`froude_krylov_kernel`] bit for bit (the same expressions); K1 and K15
+/// are the exact segment integrals instead of the 3-point Gauss rule of
+/// [`longitudinal_kernels`] (they agree to rounding-level quadrature error,
+/// ~1e-13 relative on the hulls checked).
 ///
 /// On a straight segment y = y0 + t Δy, z = z0 + t Δz (t ∈ [0, 1]),
 /// E(t) = E0 e^{βt}, β = (kΔz, k sin μ Δy), and with
 /// J_n = ∫₀¹ tⁿ E(t) dt (J0 = (E1 − E0)/β, J1 = (E1 − J0)/β,
-/// J2 = (E1 − 2 J1)/β, or E0 times the Taylor series of ∫₀¹ tⁿ e^{βt} dt
-/// for |β| < 0.05):
+/// J2 = (E1 − 2 J1)/β; for |β| < 0.05, where these lose digits to
+/// cancellation: about the midpoint, with x = β/2 and Ē = (E0 + E1)/2,
+/// J0 = Ē tanh(x)/x = Ē (1 − x² R) and J1 = J0/2 + Ē (x/2) R,
+/// R = (x − tanh x)/x³ by five terms of its series in x² ([`TANH_R`]); for
+/// sin μ = 0, E0 times the Taylor series of ∫₀¹ tⁿ e^{βt} dt with as many
+/// terms as |β| needs, [`series_terms`]):
 ///
 /// * ∫₀^y cos(k sin μ y′) dy′ e^{kz} = Im E/(k sin μ) (k sin μ ≠ 0), so
 ///   K1 = −2 Σ Δz Im J0/(k sin μ), K15 = −2 Σ Δz Im(z0 J0 + Δz J1)/(k sin μ);
-/// * for sin μ = 0 it is y e^{kz} (E real): K1 = −2 Σ Δz Re(y0 J0 + Δy J1),
-///   K15 = −2 Σ Δz Re(z0 y0 J0 + (z0 Δy + Δz y0) J1 + Δz Δy J2).
+/// * for sin μ = 0 it is y e^{kz} (E and β real): K1 = −2 Σ Δz (y0 J0 + Δy J1),
+///   K15 = −2 Σ Δz (z0 y0 J0 + (z0 Δy + Δz y0) J1 + Δz Δy J2).
+///
+/// Cost per segment: one exponential (complex: exp and sincos) and, on the
+/// short segments of a dense polyline in long waves, one complex series of
+/// five terms in x² (three real ones of [`series_terms`] terms for
+/// sin μ = 0).
 ///
 /// * `contour_m` — half contour points, m
 /// * `k_rad_m` — wave number, rad/m, ≥ 0
 /// * `sin_mu` — sin of the heading
 pub fn wave_kernels(contour_m: &[(f64, f64)], k_rad_m: f64, sin_mu: f64) -> (f64, f64, f64) {
-    let alpha = |(y, z): (f64, f64)| Complex64::new(k_rad_m * z, k_rad_m * sin_mu * y);
+    let ks = k_rad_m * sin_mu;
+    if ks == 0.0 {
+        return wave_kernels_real(contour_m, k_rad_m);
+    }
+    let alpha = |(y, z): (f64, f64)| Complex64::new(k_rad_m * z, ks * y);
     let Some(&first) = contour_m.first() else {
         return (0.0, 0.0, 0.0);
     };
-    let ks = k_rad_m * sin_mu;
     let one = Complex64::new(1.0, 0.0);
     let (mut fk, mut k1, mut k15) = (0.0, 0.0, 0.0);
     let mut e0 = alpha(first).exp();
@@ -238,44 +251,120 @@ pub fn wave_kernels(contour_m: &[(f64, f64)], k_rad_m: f64, sin_mu: f64) -> (f64
         };
         fk += -dy * mean_re;
         if dz != 0.0 {
-            // E0 ∫₀¹ tⁿ e^{βt} dt by its Taylor series (|β| < 0.05), else
-            // the closed forms
-            let series = b2 < 0.0025;
-            let horner = |c: &[f64; SERIES]| {
-                let mut s = Complex64::new(c[SERIES - 1], 0.0);
-                for &cm in c[..SERIES - 1].iter().rev() {
-                    s = s * beta + cm;
+            let (j0, j1) = if b2 < SERIES_LIMIT {
+                // about the segment's midpoint, x = β/2, Ē = (E0 + E1)/2:
+                // J0 = Ē tanh(x)/x = Ē (1 − x² R), J1 = J0/2 + Ē (x/2) R,
+                // R = (x − tanh x)/x³ by its series in x² (TANH_R)
+                let x = beta * 0.5;
+                let w = x * x;
+                let mut r = Complex64::new(TANH_R[TANH_R.len() - 1], 0.0);
+                for &c in TANH_R[..TANH_R.len() - 1].iter().rev() {
+                    r = r * w + c;
                 }
-                e0 * s
-            };
-            let (j0, j1) = if series {
-                (horner(&SERIES_T0), horner(&SERIES_T1))
+                let mean = (e0 + e1) * 0.5;
+                let j0 = mean * (one - w * r);
+                (j0, j0 * 0.5 + mean * (x * r) * 0.5)
             } else {
                 let inv = beta.inv();
                 let j0 = (e1 - e0) * inv;
                 (j0, (e1 - j0) * inv)
             };
-            if ks != 0.0 {
-                k1 -= dz * j0.im / ks;
-                k15 -= dz * (z0 * j0 + dz * j1).im / ks;
-            } else {
-                let j2 = if series {
-                    horner(&SERIES_T2)
-                } else {
-                    (e1 - 2.0 * j1) * beta.inv()
-                };
-                k1 -= dz * (y0 * j0 + dy * j1).re;
-                k15 -= dz * (z0 * y0 * j0 + (z0 * dy + dz * y0) * j1 + dz * dy * j2).re;
-            }
+            k1 -= dz * j0.im / ks;
+            k15 -= dz * (z0 * j0 + dz * j1).im / ks;
         }
         e0 = e1;
     }
     (2.0 * fk, 2.0 * k1, 2.0 * k15)
 }
 
-/// Terms of the Taylor series of ∫₀¹ tⁿ e^{βt} dt = Σ_m βᵐ/(m! (m + n + 1))
+/// [`wave_kernels`] for sin μ = 0 (head and following seas, and k = 0):
+/// E = e^{kz} and β = kΔz are real, so the same expressions in real
+/// arithmetic (K_FK bit for bit as [`froude_krylov_kernel`], whose complex
+/// operations on numbers with zero imaginary parts round alike).
+fn wave_kernels_real(contour_m: &[(f64, f64)], k_rad_m: f64) -> (f64, f64, f64) {
+    let Some(&(_, z_first)) = contour_m.first() else {
+        return (0.0, 0.0, 0.0);
+    };
+    let (mut fk, mut k1, mut k15) = (0.0, 0.0, 0.0);
+    let mut e0 = (k_rad_m * z_first).exp();
+    for seg in contour_m.windows(2) {
+        let (y0, z0) = seg[0];
+        let (y1, z1) = seg[1];
+        let dy = y1 - y0;
+        let dz = z1 - z0;
+        let e1 = (k_rad_m * z1).exp();
+        let beta = k_rad_m * (z1 - z0);
+        let b2 = beta * beta;
+        let mean = if b2 < 1e-8 {
+            e0 * (1.0 + beta / 2.0 + beta * beta / 6.0)
+        } else {
+            ((e1 - e0) * beta) / b2
+        };
+        fk += -dy * mean;
+        if dz != 0.0 {
+            let (j0, j1, j2) = if b2 < SERIES_LIMIT {
+                let m = series_terms(b2);
+                let (mut s0, mut s1, mut s2) =
+                    (SERIES_T0[m - 1], SERIES_T1[m - 1], SERIES_T2[m - 1]);
+                for j in (0..m - 1).rev() {
+                    s0 = s0 * beta + SERIES_T0[j];
+                    s1 = s1 * beta + SERIES_T1[j];
+                    s2 = s2 * beta + SERIES_T2[j];
+                }
+                (e0 * s0, e0 * s1, e0 * s2)
+            } else {
+                let inv = 1.0 / beta;
+                let j0 = (e1 - e0) * inv;
+                let j1 = (e1 - j0) * inv;
+                (j0, j1, (e1 - 2.0 * j1) * inv)
+            };
+            k1 -= dz * (y0 * j0 + dy * j1);
+            k15 -= dz * (z0 * y0 * j0 + (z0 * dy + dz * y0) * j1 + dz * dy * j2);
+        }
+        e0 = e1;
+    }
+    (2.0 * fk, 2.0 * k1, 2.0 * k15)
+}
+
+/// Most terms of the Taylor series of ∫₀¹ tⁿ e^{βt} dt = Σ_m βᵐ/(m! (m + n + 1))
 /// used for |β| < 0.05 (the first left out, 0.05⁹/9!, is below 1e-17).
 const SERIES: usize = 9;
+
+/// The Taylor coefficients of R(x) = (x − tanh x)/x³ = Σ_m r_m x^{2m}
+/// (from tanh x = x − x³/3 + 2x⁵/15 − 17x⁷/315 + 62x⁹/2835
+/// − 1382x¹¹/155925 + …), for the midpoint form of J0, J1 in
+/// [`wave_kernels`]: at |β| < 0.05 (|x| < 0.025, |x²| < 6.3e-4) the first
+/// term left out, (21844/6081075)|x|^{10} ≈ 3e-19, is below 1e-17 of
+/// R ≈ 1/3, and R enters J0 multiplied by x².
+const TANH_R: [f64; 5] = [
+    1.0 / 3.0,
+    -2.0 / 15.0,
+    17.0 / 315.0,
+    -62.0 / 2835.0,
+    1382.0 / 155_925.0,
+];
+
+/// |β|² below which the series replace the closed forms (|β| < 0.05: the
+/// closed forms lose about log10(1/|β|) digits to cancellation).
+const SERIES_LIMIT: f64 = 0.0025;
+
+/// Upper bounds on |β|² for m = 1 … [`SERIES`] − 1 series terms:
+/// |β|^m/m! < 1e-17 (the first term left out, which bounds the ones after
+/// it, below 1e-17 relative to the leading term 1/(n + 1) ≥ 1/3), i.e.
+/// |β|² < (1e-17 m!)^{2/m}, rounded down (test `series_limits_bound_the_first_omitted_term`).
+const SERIES_TERM_LIMITS: [f64; SERIES - 1] = [
+    1.0e-34, 1.99e-17, 1.53e-11, 1.54e-8, 1.07e-6, 1.93e-5, 1.58e-4, 7.96e-4,
+];
+
+/// The number of series terms for |β|² = `b2` < [`SERIES_LIMIT`]: the
+/// fewest whose first left-out term is below 1e-17 (e.g. 6 for |β| = 0.004,
+/// 8 for |β| = 0.02, [`SERIES`] up to |β| = 0.05).
+fn series_terms(b2: f64) -> usize {
+    SERIES_TERM_LIMITS
+        .iter()
+        .position(|&l| b2 < l)
+        .map_or(SERIES, |i| i + 1)
+}
 
 /// The coefficients 1/(m! (m + n + 1)), m = 0 … [`SERIES`] − 1.
 const fn series_coefficients(n: usize) -> [f64; SERIES] {
@@ -346,6 +435,86 @@ mod tests {
                         (k15 - g15).abs() <= tol * g15.abs().max(1e-300),
                         "{k} {mu}: {k15} {g15}"
                     );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn series_limits_bound_the_first_omitted_term() {
+        // m terms below SERIES_TERM_LIMITS[m − 1]: |β|^m/m! < 1e-17 at the
+        // limit, and the limit is within 1 % of the exact bound (not needlessly
+        // small); beyond the last limit all SERIES terms (SERIES_LIMIT)
+        let mut fact = 1.0;
+        for (i, &l) in SERIES_TERM_LIMITS.iter().enumerate() {
+            let m = i + 1;
+            fact *= m as f64;
+            let exact = (1e-17 * fact).powf(2.0 / m as f64);
+            assert!(l <= exact && l > 0.99 * exact, "{m}: {l} {exact}");
+            assert!(l.sqrt().powi(m as i32) / fact < 1e-17);
+            assert_eq!(series_terms(0.999 * l), m);
+            assert_eq!(series_terms(l), m + 1);
+        }
+        fact *= SERIES as f64;
+        assert!(SERIES_LIMIT.sqrt().powi(SERIES as i32) / fact < 1e-17);
+        assert_eq!(series_terms(0.9 * SERIES_LIMIT), SERIES);
+    }
+
+    #[test]
+    fn wave_kernels_series_match_the_full_series() {
+        // the truncated series against all SERIES terms, on segments at
+        // each term count (|β| from 1e-9 to 0.049)
+        for &b in &[1e-9, 1e-6, 1e-4, 3e-3, 0.01, 0.02, 0.03, 0.049] {
+            for &(re, im) in &[(1.0, 0.0), (0.6, 0.8), (0.0, 1.0), (-0.3, 0.95)] {
+                let beta = Complex64::new(b * re, b * im);
+                let m = series_terms(beta.norm_sqr());
+                for c in [&SERIES_T0, &SERIES_T1, &SERIES_T2] {
+                    let horner = |n: usize| {
+                        let mut s = Complex64::new(c[n - 1], 0.0);
+                        for &cm in c[..n - 1].iter().rev() {
+                            s = s * beta + cm;
+                        }
+                        s
+                    };
+                    let (short, full) = (horner(m), horner(SERIES));
+                    assert!((short - full).norm() <= 4e-16 * full.norm(), "{b}: {m}");
+                }
+                // the midpoint (tanh) form of the complex path against the
+                // full Taylor series, with e^β = 1 + β S0 (E0 = 1)
+                let full = |c: &[f64; SERIES]| {
+                    let mut s = Complex64::new(c[SERIES - 1], 0.0);
+                    for &cm in c[..SERIES - 1].iter().rev() {
+                        s = s * beta + cm;
+                    }
+                    s
+                };
+                let (s0, s1) = (full(&SERIES_T0), full(&SERIES_T1));
+                let x = beta * 0.5;
+                let w = x * x;
+                let mut r = Complex64::new(TANH_R[TANH_R.len() - 1], 0.0);
+                for &c in TANH_R[..TANH_R.len() - 1].iter().rev() {
+                    r = r * w + c;
+                }
+                let mean = (Complex64::new(2.0, 0.0) + beta * s0) * 0.5;
+                let j0 = mean * (Complex64::new(1.0, 0.0) - w * r);
+                let j1 = j0 * 0.5 + mean * (x * r) * 0.5;
+                assert!((j0 - s0).norm() <= 4e-16 * s0.norm(), "{b}: {j0} {s0}");
+                assert!((j1 - s1).norm() <= 4e-16 * s1.norm(), "{b}: {j1} {s1}");
+            }
+        }
+    }
+
+    #[test]
+    fn wave_kernels_real_path_matches_the_complex_one() {
+        // sin μ = 0 takes the real path; a tiny sin μ the complex one
+        // (K1, K15 through Im E/(k sin μ), continuous in sin μ: the kernels
+        // change by O((k y sin μ)²) ≤ 1e-12 here)
+        for c in [contour(64, 0.15, 0.1875, 0.5), contour(6, 10.0, 5.0, 1.0)] {
+            for k in [1e-3, 0.3, 2.0, 5.2] {
+                let (f0, a0, b0) = wave_kernels(&c, k, 0.0);
+                let (f1, a1, b1) = wave_kernels(&c, k, 1e-7);
+                for (x, y) in [(f0, f1), (a0, a1), (b0, b1)] {
+                    assert!((x - y).abs() <= 1e-9 * y.abs(), "{k}: {x} {y}");
                 }
             }
         }

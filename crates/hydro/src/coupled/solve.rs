@@ -545,7 +545,7 @@ fn excitation(
     secs: &Arc<Vec<SectionHydro>>,
     interpolated: Option<&Interpolated>,
     kernels: &HeadingKernels,
-    wave: &WaveTerms,
+    wave: &WaveTerms<'_>,
     omega_e_rad_s: f64,
     speed_m_s: f64,
     options: &CoupledOptions,
@@ -616,19 +616,18 @@ fn excitation(
                 }
                 };
                 let mut kernel = |sections: &Arc<Vec<SectionHydro>>, id: Option<usize>| {
-                    let pot = sections
-                        .get(idx)
-                        .and_then(|h| h.potential.as_ref())
-                        .ok_or_else(missing)?;
                     match id {
-                        Some(id) => {
-                            let w = weights
-                                .get(id, wave.kernel_set, k, sin_mu)
-                                .ok_or_else(missing)?;
-                            Ok::<_, HydroError>(weighted_potential_sum(pot, w))
-                        }
+                        Some(id) => weights
+                            .kernel(sections, idx, id, wave.kernel_set, k, sin_mu)
+                            .ok_or_else(missing),
                         // an interpolated potential: its kernel, uncached
-                        None => Ok(super::excitation::diffraction_kernel(pot, k, sin_mu)),
+                        None => {
+                            let pot = sections
+                                .get(idx)
+                                .and_then(|h| h.potential.as_ref())
+                                .ok_or_else(missing)?;
+                            Ok(super::excitation::diffraction_kernel(pot, k, sin_mu))
+                        }
                     }
                 };
                 let id_of = |ids: &SectionIds| ids.ids.get(idx).copied().flatten();
@@ -724,7 +723,7 @@ fn excitation(
 
 /// The wave quantities of one (heading, ω) pair.
 #[derive(Debug, Clone)]
-struct WaveTerms {
+struct WaveTerms<'a> {
     omega_rad_s: f64,
     k_rad_m: f64,
     sin_mu: f64,
@@ -733,8 +732,9 @@ struct WaveTerms {
     omega_index: usize,
     /// Key of the diffraction weights: one per distinct (sin μ, ω).
     kernel_set: usize,
-    /// e^{−ikx cos μ} per station.
-    phase: Vec<Complex64>,
+    /// e^{−ikx cos μ} per station (formed once per (heading, ω) and shared
+    /// by the speeds).
+    phase: &'a [Complex64],
 }
 
 /// Station classes: classes[i] is the first station whose contour equals
@@ -952,7 +952,19 @@ struct DiffractionWeights {
     weights: IntMap<(usize, usize), Vec<f64>>,
     /// Number of weights stored (bounded by [`WEIGHTS_BUDGET`]).
     stored: usize,
+    /// K_D = 2 Σ ψ_j w_j per (section vector address, station, kernel
+    /// set): a potential of a known section vector and a kernel set give
+    /// the same sum in every row that meets them (the speeds and headings
+    /// whose |ωe| share a grid frequency of their stencils, and the
+    /// headings μ, 180° − μ), so it is formed once. At most
+    /// [`KERNELS_BUDGET`] entries.
+    kernels: IntMap<(usize, usize, usize), Complex64>,
 }
+
+/// Most diffraction kernels K_D cached at once (about 40 bytes each with
+/// their keys: 40 MB); beyond, the cache is emptied and refilled as
+/// conditions come (same values).
+pub const KERNELS_BUDGET: usize = 1_000_000;
 
 /// Most diffraction weights cached at once (8 bytes each: 32 MB); beyond,
 /// the cache is emptied and refilled as conditions come (same values).
@@ -967,6 +979,7 @@ impl DiffractionWeights {
             by_class: vec![Vec::new(); classes.len()],
             weights: IntMap::default(),
             stored: 0,
+            kernels: IntMap::default(),
         }
     }
 
@@ -1041,6 +1054,33 @@ impl DiffractionWeights {
             self.weights.insert(key, w);
         }
         self.weights.get(&key).map(Vec::as_slice)
+    }
+
+    /// K_D of station `station`'s potential in `sections` (a vector met by
+    /// [`Self::ids`], kept alive in `ids`, so that its address identifies
+    /// it; geometry id `id`) for `kernel_set` at (k, sin μ):
+    /// [`weighted_potential_sum`] with the weights of [`Self::get`], cached.
+    fn kernel(
+        &mut self,
+        sections: &Arc<Vec<SectionHydro>>,
+        station: usize,
+        id: usize,
+        kernel_set: usize,
+        k_rad_m: f64,
+        sin_mu: f64,
+    ) -> Option<Complex64> {
+        let key = (Arc::as_ptr(sections) as usize, station, kernel_set);
+        if let Some(&kd) = self.kernels.get(&key) {
+            return Some(kd);
+        }
+        let w = self.get(id, kernel_set, k_rad_m, sin_mu)?;
+        let pot = sections.get(station)?.potential.as_ref()?;
+        let kd = weighted_potential_sum(pot, w);
+        if self.kernels.len() >= KERNELS_BUDGET {
+            self.kernels = IntMap::default();
+        }
+        self.kernels.insert(key, kd);
+        Some(kd)
     }
 }
 
@@ -1221,6 +1261,41 @@ pub fn solve_streaming(
             frequencies_chart: 0,
         })
         .collect();
+    // e^{−ikx cos μ} per (heading, ω) and station, formed once and shared
+    // by the speeds while they fit in KERNEL_CACHE_ENTRIES (else per row)
+    let station_phase = |mu_deg: f64, w: f64, out: &mut Vec<Complex64>| {
+        let (_, cos_mu) = mu_deg.to_radians().sin_cos();
+        let k = w * w / g;
+        out.clear();
+        out.extend(
+            model
+                .stations
+                .iter()
+                .map(|s| Complex64::from_polar(1.0, -k * s.x_m * cos_mu)),
+        );
+    };
+    let keep_phases = conditions
+        .headings_deg
+        .len()
+        .saturating_mul(n_omega)
+        .saturating_mul(model.stations.len())
+        <= KERNEL_CACHE_ENTRIES;
+    let phases: Vec<Vec<Complex64>> = if keep_phases {
+        conditions
+            .headings_deg
+            .iter()
+            .flat_map(|&mu_deg| {
+                conditions.omegas_rad_s.iter().map(move |&w| {
+                    let mut v = Vec::new();
+                    station_phase(mu_deg, w, &mut v);
+                    v
+                })
+            })
+            .collect()
+    } else {
+        Vec::new()
+    };
+    let mut row_phase: Vec<Complex64> = Vec::new();
     let mut counted: std::collections::HashSet<u64> = std::collections::HashSet::new();
     let mut rows = 0usize;
     let mut stopped = false;
@@ -1303,11 +1378,12 @@ pub fn solve_streaming(
                     cos_mu,
                     omega_index: wi,
                     kernel_set: sin_index * n_omega + wi,
-                    phase: model
-                        .stations
-                        .iter()
-                        .map(|s| Complex64::from_polar(1.0, -k * s.x_m * cos_mu))
-                        .collect(),
+                    phase: if keep_phases {
+                        &phases[hi * n_omega + wi]
+                    } else {
+                        station_phase(mu_deg, w, &mut row_phase);
+                        &row_phase
+                    },
                 };
                 let exc = excitation(
                     model,
