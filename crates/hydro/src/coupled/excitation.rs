@@ -167,18 +167,46 @@ pub(crate) fn diffraction_weights(
     sin_mu: f64,
     out: &mut Vec<f64>,
 ) {
+    let mut decay = Vec::new();
+    diffraction_decay(potential, k_rad_m, &mut decay);
+    diffraction_weights_from_decay(potential, k_rad_m, sin_mu, &decay, out);
+}
+
+/// The factor e^{kz} dl (m) of the weights of [`diffraction_weights`] at the
+/// points of `potential`, written into `out`: independent of the heading,
+/// so the coupled solver shares it between the headings' sin μ.
+pub(crate) fn diffraction_decay(potential: &ContourPotential, k_rad_m: f64, out: &mut Vec<f64>) {
     out.clear();
     out.extend(
         potential
             .points_m
             .iter()
-            .zip(&potential.normals)
             .zip(&potential.lengths_m)
-            .map(|((&(y, z), &(ny, nz)), &dl)| {
-                let ksy = k_rad_m * sin_mu * y;
-                (nz * ksy.cos() - ny * sin_mu * ksy.sin()) * (k_rad_m * z).exp() * dl
-            }),
+            .map(|(&(_, z), &dl)| (k_rad_m * z).exp() * dl),
     );
+}
+
+/// The weights of [`diffraction_weights`] from the factors e^{kz} dl of
+/// [`diffraction_decay`] (`decay`, one per point): w_j = n_z e^{kz} dl for
+/// sin μ = 0 (no trigonometric function), else
+/// [n_z cos(k y sin μ) − n_y sin μ sin(k y sin μ)] e^{kz} dl.
+pub(crate) fn diffraction_weights_from_decay(
+    potential: &ContourPotential,
+    k_rad_m: f64,
+    sin_mu: f64,
+    decay: &[f64],
+    out: &mut Vec<f64>,
+) {
+    out.clear();
+    let geometry = potential.points_m.iter().zip(&potential.normals).zip(decay);
+    if sin_mu == 0.0 {
+        out.extend(geometry.map(|((_, &(_, nz)), &ed)| nz * ed));
+    } else {
+        out.extend(geometry.map(|((&(y, _), &(ny, nz)), &ed)| {
+            let (s, c) = (k_rad_m * sin_mu * y).sin_cos();
+            (nz * c - ny * sin_mu * s) * ed
+        }));
+    }
 }
 
 /// K_D = 2 Σ ψ_j w_j with the weights of [`diffraction_weights`].

@@ -5,7 +5,9 @@
 use nalgebra::{Matrix2, Vector2};
 use num_complex::Complex64;
 
-use super::excitation::{diffraction_weights, wave_kernels, weighted_potential_sum};
+use super::excitation::{
+    diffraction_decay, diffraction_weights_from_decay, wave_kernels, weighted_potential_sum,
+};
 use super::model::StripModel;
 use super::provider::{
     GridSample, SectionCache, SectionHydro, SectionProvider, interpolate_potential_n,
@@ -950,7 +952,10 @@ struct DiffractionWeights {
     by_class: Vec<Vec<usize>>,
     /// weights[(id, kernel set)].
     weights: IntMap<(usize, usize), Vec<f64>>,
-    /// Number of weights stored (bounded by [`WEIGHTS_BUDGET`]).
+    /// The heading-independent factors e^{kz} dl of the weights per
+    /// (geometry id, k bits), shared by the kernel sets of one ω.
+    decay: IntMap<(usize, u64), Vec<f64>>,
+    /// Number of weights and factors stored (bounded by [`WEIGHTS_BUDGET`]).
     stored: usize,
     /// K_D = 2 Σ ψ_j w_j per (section vector address, station, kernel
     /// set): a potential of a known section vector and a kernel set give
@@ -978,6 +983,7 @@ impl DiffractionWeights {
             owners: Vec::new(),
             by_class: vec![Vec::new(); classes.len()],
             weights: IntMap::default(),
+            decay: IntMap::default(),
             stored: 0,
             kernels: IntMap::default(),
         }
@@ -1044,12 +1050,22 @@ impl DiffractionWeights {
         if !self.weights.contains_key(&key) {
             let (v, s) = self.owners.get(id)?;
             let pot = v.get(*s)?.potential.as_ref()?;
-            let mut w = Vec::new();
-            diffraction_weights(pot, k_rad_m, sin_mu, &mut w);
-            if self.stored + w.len() > WEIGHTS_BUDGET {
+            if self.stored + 2 * pot.points_m.len() > WEIGHTS_BUDGET {
                 self.weights = IntMap::default();
+                self.decay = IntMap::default();
                 self.stored = 0;
             }
+            let decay = self
+                .decay
+                .entry((id, k_rad_m.to_bits()))
+                .or_insert_with(|| {
+                    let mut d = Vec::new();
+                    diffraction_decay(pot, k_rad_m, &mut d);
+                    self.stored += d.len();
+                    d
+                });
+            let mut w = Vec::new();
+            diffraction_weights_from_decay(pot, k_rad_m, sin_mu, decay, &mut w);
             self.stored += w.len();
             self.weights.insert(key, w);
         }
