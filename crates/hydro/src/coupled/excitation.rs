@@ -251,23 +251,47 @@ pub(crate) fn weighted_potential_sum(potential: &ContourPotential, weights: &[f6
 /// * `k_rad_m` — wave number, rad/m, ≥ 0
 /// * `sin_mu` — sin of the heading
 pub fn wave_kernels(contour_m: &[(f64, f64)], k_rad_m: f64, sin_mu: f64) -> (f64, f64, f64) {
+    let mut decay = Vec::new();
+    contour_decay(contour_m, k_rad_m, &mut decay);
+    wave_kernels_with_decay(contour_m, &decay, k_rad_m, sin_mu)
+}
+
+/// e^{kz} at the points of a contour, written into `out` (the real factor
+/// of E = e^{kz + iky sin μ}, the same for every heading).
+pub(crate) fn contour_decay(contour_m: &[(f64, f64)], k_rad_m: f64, out: &mut Vec<f64>) {
+    out.clear();
+    out.extend(contour_m.iter().map(|&(_, z)| (k_rad_m * z).exp()));
+}
+
+/// [`wave_kernels`] with e^{kz} of every contour point given (`decay`, from
+/// [`contour_decay`] at the same k; shared by the headings of one ω):
+/// E = e^{kz} (cos(k y sin μ), sin(k y sin μ)), bit for bit the complex
+/// exponential.
+pub(crate) fn wave_kernels_with_decay(
+    contour_m: &[(f64, f64)],
+    decay: &[f64],
+    k_rad_m: f64,
+    sin_mu: f64,
+) -> (f64, f64, f64) {
+    let n = contour_m.len().min(decay.len());
+    let (contour_m, decay) = (&contour_m[..n], &decay[..n]);
     let ks = k_rad_m * sin_mu;
     if ks == 0.0 {
-        return wave_kernels_real(contour_m, k_rad_m);
+        return wave_kernels_real(contour_m, decay, k_rad_m);
     }
-    let alpha = |(y, z): (f64, f64)| Complex64::new(k_rad_m * z, ks * y);
-    let Some(&first) = contour_m.first() else {
+    let point = |j: usize| Complex64::from_polar(decay[j], ks * contour_m[j].0);
+    if contour_m.is_empty() {
         return (0.0, 0.0, 0.0);
-    };
+    }
     let one = Complex64::new(1.0, 0.0);
     let (mut fk, mut k1, mut k15) = (0.0, 0.0, 0.0);
-    let mut e0 = alpha(first).exp();
-    for seg in contour_m.windows(2) {
+    let mut e0 = point(0);
+    for (j, seg) in contour_m.windows(2).enumerate() {
         let (y0, z0) = seg[0];
         let (y1, z1) = seg[1];
         let dy = y1 - y0;
         let dz = z1 - z0;
-        let e1 = alpha(seg[1]).exp();
+        let e1 = point(j + 1);
         let beta = Complex64::new(k_rad_m * (z1 - z0), k_rad_m * sin_mu * dy);
         let b2 = beta.norm_sqr();
         // the Froude–Krylov kernel exactly as froude_krylov_kernel
@@ -309,18 +333,17 @@ pub fn wave_kernels(contour_m: &[(f64, f64)], k_rad_m: f64, sin_mu: f64) -> (f64
 /// E = e^{kz} and β = kΔz are real, so the same expressions in real
 /// arithmetic (K_FK bit for bit as [`froude_krylov_kernel`], whose complex
 /// operations on numbers with zero imaginary parts round alike).
-fn wave_kernels_real(contour_m: &[(f64, f64)], k_rad_m: f64) -> (f64, f64, f64) {
-    let Some(&(_, z_first)) = contour_m.first() else {
+fn wave_kernels_real(contour_m: &[(f64, f64)], decay: &[f64], k_rad_m: f64) -> (f64, f64, f64) {
+    let Some(&first) = decay.first() else {
         return (0.0, 0.0, 0.0);
     };
     let (mut fk, mut k1, mut k15) = (0.0, 0.0, 0.0);
-    let mut e0 = (k_rad_m * z_first).exp();
-    for seg in contour_m.windows(2) {
+    let mut e0 = first;
+    for (seg, &e1) in contour_m.windows(2).zip(&decay[1..]) {
         let (y0, z0) = seg[0];
         let (y1, z1) = seg[1];
         let dy = y1 - y0;
         let dz = z1 - z0;
-        let e1 = (k_rad_m * z1).exp();
         let beta = k_rad_m * (z1 - z0);
         let b2 = beta * beta;
         let mean = if b2 < 1e-8 {

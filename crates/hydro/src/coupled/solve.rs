@@ -6,7 +6,8 @@ use nalgebra::{Matrix2, Vector2};
 use num_complex::Complex64;
 
 use super::excitation::{
-    diffraction_decay, diffraction_weights_from_decay, wave_kernels, weighted_potential_sum,
+    contour_decay, diffraction_decay, diffraction_weights_from_decay, wave_kernels_with_decay,
+    weighted_potential_sum,
 };
 use super::model::StripModel;
 use super::provider::{
@@ -791,12 +792,22 @@ struct HeadingKernels {
 }
 
 impl HeadingKernels {
-    fn new(model: &StripModel, classes: &[usize], omegas: &[f64], sin_mu: f64) -> Self {
+    /// The kernels at `sin_mu`; `decay[ω index][station]`, when given, holds
+    /// e^{kz} of the station's contour points (empty for the twins and
+    /// degenerate stations), shared by the headings.
+    fn new(
+        model: &StripModel,
+        classes: &[usize],
+        omegas: &[f64],
+        sin_mu: f64,
+        decay: Option<&[Vec<Vec<f64>>]>,
+    ) -> Self {
         let g = model.g_m_s2;
         let st = &model.stations;
         let mut froude_krylov = Vec::with_capacity(omegas.len());
         let mut longitudinal = Vec::with_capacity(omegas.len());
-        for &w in omegas {
+        let mut own = Vec::new();
+        for (wi, &w) in omegas.iter().enumerate() {
             let k = w * w / g;
             let mut kfk = vec![0.0; st.len()];
             let mut lon = vec![(0.0, 0.0); st.len()];
@@ -806,7 +817,14 @@ impl HeadingKernels {
                         kfk[i] = kfk[classes[i]];
                         lon[i] = lon[classes[i]];
                     } else {
-                        let (f, k1, k15) = wave_kernels(&s.contour_m, k, sin_mu);
+                        let d = match decay.and_then(|d| d.get(wi)?.get(i)) {
+                            Some(d) => d.as_slice(),
+                            None => {
+                                contour_decay(&s.contour_m, k, &mut own);
+                                own.as_slice()
+                            }
+                        };
+                        let (f, k1, k15) = wave_kernels_with_decay(&s.contour_m, d, k, sin_mu);
                         kfk[i] = f;
                         lon[i] = (k1, k15);
                     }
@@ -834,6 +852,12 @@ struct KernelStore {
     /// Cached kernels per sin index (all, or the last one used).
     cached: Vec<Option<Arc<HeadingKernels>>>,
     keep_all: bool,
+    /// e^{kz} at the contour points, [ω index][station] (empty for twins
+    /// and degenerate stations), formed with the first heading's kernels
+    /// and shared by the other sin μ while the kernels are all kept and
+    /// the points fit in [`KERNEL_CACHE_ENTRIES`].
+    decay: Option<Vec<Vec<Vec<f64>>>>,
+    share_decay: bool,
 }
 
 /// Most kernel entries (ω × stations × distinct sin μ) kept for a whole
@@ -862,11 +886,20 @@ impl KernelStore {
             .len()
             .saturating_mul(conditions.omegas_rad_s.len())
             .saturating_mul(model.stations.len());
+        let keep_all = entries <= KERNEL_CACHE_ENTRIES;
+        let points = model
+            .stations
+            .iter()
+            .map(|s| s.contour_m.len())
+            .sum::<usize>()
+            .saturating_mul(conditions.omegas_rad_s.len());
         Self {
             cached: vec![None; sin_values.len()],
+            share_decay: keep_all && sin_values.len() > 1 && points <= KERNEL_CACHE_ENTRIES,
             sin_values,
             heading_sin,
-            keep_all: entries <= KERNEL_CACHE_ENTRIES,
+            keep_all,
+            decay: None,
         }
     }
 
@@ -885,7 +918,31 @@ impl KernelStore {
             self.cached.iter_mut().for_each(|c| *c = None);
         }
         let sin_mu = f64::from_bits(self.sin_values[si]);
-        let k = Arc::new(HeadingKernels::new(model, classes, omegas, sin_mu));
+        if self.share_decay && self.decay.is_none() {
+            let g = model.g_m_s2;
+            self.decay = Some(
+                omegas
+                    .iter()
+                    .map(|&w| {
+                        let k = w * w / g;
+                        model
+                            .stations
+                            .iter()
+                            .enumerate()
+                            .map(|(i, s)| {
+                                let mut d = Vec::new();
+                                if !s.degenerate && classes[i] == i {
+                                    contour_decay(&s.contour_m, k, &mut d);
+                                }
+                                d
+                            })
+                            .collect()
+                    })
+                    .collect(),
+            );
+        }
+        let decay = self.decay.as_deref();
+        let k = Arc::new(HeadingKernels::new(model, classes, omegas, sin_mu, decay));
         self.cached[si] = Some(Arc::clone(&k));
         (si, k)
     }
