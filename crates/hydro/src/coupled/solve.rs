@@ -618,10 +618,10 @@ fn excitation(
                     reason: "the STF diffraction force needs the 2D radiation potential, which this section method does not provide; use ExcitationModel::RelativeMotion".into(),
                 }
                 };
-                let mut kernel = |sections: &Arc<Vec<SectionHydro>>, id: Option<usize>| {
-                    match id {
-                        Some(id) => weights
-                            .kernel(sections, idx, id, wave.kernel_set, k, sin_mu)
+                let mut kernel = |sections: &Arc<Vec<SectionHydro>>, ids: Option<&SectionIds>| {
+                    match ids.and_then(|ids| Some((ids.slot, ids.ids.get(idx).copied()??))) {
+                        Some((slot, id)) => weights
+                            .kernel(sections, slot, idx, id, wave.kernel_set, k, sin_mu)
                             .ok_or_else(missing),
                         // an interpolated potential: its kernel, uncached
                         None => {
@@ -633,7 +633,6 @@ fn excitation(
                         }
                     }
                 };
-                let id_of = |ids: &SectionIds| ids.ids.get(idx).copied().flatten();
                 let twin_of = |ids: &SectionIds| ids.twin.get(idx).copied().flatten();
                 let mixed = match (interpolated, &grid_ids) {
                     (Some(t), Some(gids)) if t.mixed.get(idx) == Some(&true) => Some((t, gids)),
@@ -658,11 +657,11 @@ fn excitation(
                     (None, Some((t, gids))) => {
                         let mut kd = Complex64::new(0.0, 0.0);
                         for ((grid, &wa), ids) in t.grid.iter().zip(&t.weights).zip(gids) {
-                            kd += wa * kernel(grid, id_of(ids))?;
+                            kd += wa * kernel(grid, Some(ids))?;
                         }
                         kd
                     }
-                    (None, None) => kernel(secs, own_ids.as_deref().and_then(id_of))?,
+                    (None, None) => kernel(secs, own_ids.as_deref())?,
                 };
                 if let Some(m) = kd_memo.get_mut(idx) {
                     *m = Some(kd);
@@ -903,6 +902,11 @@ impl KernelStore {
         }
     }
 
+    /// Number of distinct sin μ.
+    fn sin_count(&self) -> usize {
+        self.sin_values.len()
+    }
+
     fn get(
         &mut self,
         model: &StripModel,
@@ -970,6 +974,9 @@ type KnownSections = (Arc<Vec<SectionHydro>>, Arc<SectionIds>);
 struct SectionIds {
     ids: Vec<Option<usize>>,
     twin: Vec<Option<usize>>,
+    /// Dense index of the section vector (its row of
+    /// [`DiffractionWeights`]' kernel table).
+    slot: usize,
 }
 
 /// A hasher for the small integer keys of the solver's caches (section
@@ -1021,7 +1028,22 @@ struct DiffractionWeights {
     /// headings μ, 180° − μ), so it is formed once. At most
     /// [`KERNELS_BUDGET`] entries.
     kernels: IntMap<(usize, usize, usize), Complex64>,
+    /// The same K_D in a table per section vector slot, indexed
+    /// station × `n_sets` + kernel set (NaN: not formed yet), when a
+    /// vector's table has at most [`DENSE_KERNELS`] entries: an index
+    /// instead of a hash lookup per station and grid frequency of a row.
+    dense: Vec<Vec<Complex64>>,
+    /// Entries allocated in `dense` (with `kernels`, at most
+    /// [`KERNELS_BUDGET`]).
+    dense_stored: usize,
+    /// Number of kernel sets (distinct sin μ × ω).
+    n_sets: usize,
 }
+
+/// Most K_D entries (stations × kernel sets) of one section vector's
+/// dense table (16 bytes each: 1 MB); a sweep with more keeps them in the
+/// hash map.
+const DENSE_KERNELS: usize = 65_536;
 
 /// Most diffraction kernels K_D cached at once (about 40 bytes each with
 /// their keys: 40 MB); beyond, the cache is emptied and refilled as
@@ -1033,7 +1055,7 @@ pub const KERNELS_BUDGET: usize = 1_000_000;
 pub const WEIGHTS_BUDGET: usize = 4_000_000;
 
 impl DiffractionWeights {
-    fn new(classes: &[usize]) -> Self {
+    fn new(classes: &[usize], n_sets: usize) -> Self {
         Self {
             classes: classes.to_vec(),
             ids: IntMap::default(),
@@ -1043,13 +1065,16 @@ impl DiffractionWeights {
             decay: IntMap::default(),
             stored: 0,
             kernels: IntMap::default(),
+            dense: Vec::new(),
+            dense_stored: 0,
+            n_sets,
         }
     }
 
     /// Forget every section vector and weight (when the section cache is
     /// emptied).
     fn clear(&mut self) {
-        *self = Self::new(&self.classes);
+        *self = Self::new(&self.classes, self.n_sets);
     }
 
     fn geometry(&self, id: usize) -> Option<&sections::ContourPotential> {
@@ -1096,7 +1121,8 @@ impl DiffractionWeights {
                 same.then_some(c)
             })
             .collect();
-        let ids = Arc::new(SectionIds { ids, twin });
+        let slot = self.ids.len();
+        let ids = Arc::new(SectionIds { ids, twin, slot });
         self.ids.insert(key, (Arc::clone(secs), Arc::clone(&ids)));
         ids
     }
@@ -1133,7 +1159,56 @@ impl DiffractionWeights {
     /// [`Self::ids`], kept alive in `ids`, so that its address identifies
     /// it; geometry id `id`) for `kernel_set` at (k, sin μ):
     /// [`weighted_potential_sum`] with the weights of [`Self::get`], cached.
+    #[allow(clippy::too_many_arguments)]
     fn kernel(
+        &mut self,
+        sections: &Arc<Vec<SectionHydro>>,
+        slot: usize,
+        station: usize,
+        id: usize,
+        kernel_set: usize,
+        k_rad_m: f64,
+        sin_mu: f64,
+    ) -> Option<Complex64> {
+        let stations = self.classes.len();
+        let table = stations.saturating_mul(self.n_sets);
+        let dense = station < stations && kernel_set < self.n_sets && table <= DENSE_KERNELS;
+        if dense {
+            let at = station * self.n_sets + kernel_set;
+            if let Some(kd) = self.dense.get(slot).and_then(|t| t.get(at))
+                && !kd.re.is_nan()
+            {
+                return Some(*kd);
+            }
+            let kd = self.form_kernel(sections, station, id, kernel_set, k_rad_m, sin_mu)?;
+            if self.dense.len() <= slot {
+                self.dense.resize_with(slot + 1, Vec::new);
+            }
+            if self.dense[slot].is_empty() {
+                if self.dense_stored + self.kernels.len() + table > KERNELS_BUDGET {
+                    self.dense.iter_mut().for_each(|t| *t = Vec::new());
+                    self.dense_stored = 0;
+                }
+                self.dense[slot] = vec![Complex64::new(f64::NAN, 0.0); table];
+                self.dense_stored += table;
+            }
+            self.dense[slot][at] = kd;
+            return Some(kd);
+        }
+        let key = (Arc::as_ptr(sections) as usize, station, kernel_set);
+        if let Some(&kd) = self.kernels.get(&key) {
+            return Some(kd);
+        }
+        let kd = self.form_kernel(sections, station, id, kernel_set, k_rad_m, sin_mu)?;
+        if self.kernels.len() >= KERNELS_BUDGET {
+            self.kernels = IntMap::default();
+        }
+        self.kernels.insert(key, kd);
+        Some(kd)
+    }
+
+    /// K_D of [`Self::kernel`], not cached.
+    fn form_kernel(
         &mut self,
         sections: &Arc<Vec<SectionHydro>>,
         station: usize,
@@ -1142,18 +1217,9 @@ impl DiffractionWeights {
         k_rad_m: f64,
         sin_mu: f64,
     ) -> Option<Complex64> {
-        let key = (Arc::as_ptr(sections) as usize, station, kernel_set);
-        if let Some(&kd) = self.kernels.get(&key) {
-            return Some(kd);
-        }
         let w = self.get(id, kernel_set, k_rad_m, sin_mu)?;
         let pot = sections.get(station)?.potential.as_ref()?;
-        let kd = weighted_potential_sum(pot, w);
-        if self.kernels.len() >= KERNELS_BUDGET {
-            self.kernels = IntMap::default();
-        }
-        self.kernels.insert(key, kd);
-        Some(kd)
+        Some(weighted_potential_sum(pot, w))
     }
 }
 
@@ -1316,8 +1382,8 @@ pub fn solve_streaming(
     let grid_len = grid.as_ref().map_or(0, |gr| gr.omegas_rad_s.len());
     let classes = station_classes(model);
     let mut kernels = KernelStore::new(model, conditions);
-    let mut weights = DiffractionWeights::new(&classes);
     let n_omega = conditions.omegas_rad_s.len();
+    let mut weights = DiffractionWeights::new(&classes, kernels.sin_count() * n_omega);
     let mut skipped = Vec::new();
     let mut station_methods: Vec<crate::section_choice::StationMethod> = model
         .stations
