@@ -14,6 +14,16 @@
 //! its own points). The issue 9 job moved by at most 8.9e-16 from the first
 //! three (rows of `SEAKEEP_JOB_DUMP`), and its largest difference from the
 //! exact sweep went from 2.9e-5 to 7.6e-6 with the quintics.
+//!
+//! Re-recorded on branch rows20 (issue 9 point 8, cheaper rows) after two
+//! rounding-level changes: J0, J1 of the longitudinal kernels on short
+//! segments (|β| < 0.05, sin μ ≠ 0) in the midpoint form Ē tanh(x)/x
+//! instead of the 9-term Taylor series, and the diffraction weights as
+//! [n_z cos − n_y sin μ sin](e^{kz} dl) with the factor e^{kz} dl shared by
+//! the headings (one rounding in another order). The issue 9 job's rows
+//! (`SEAKEEP_JOB_DUMP`) moved by at most 6.8e-16 absolute, 2.7e-16 of the
+//! largest heave or pitch of the sweep (2.6e-14 relative on a beam-seas
+//! pitch 5e-4 of that largest one).
 
 use hydro::coupled::*;
 use hydro::{Hull, WigleyVariant};
@@ -74,8 +84,8 @@ fn heave_sampling_results_are_unchanged_bit_for_bit() {
 }
 
 const EXPECTED: [u64; 4] = [
-    0x3e9ef35ac073f853,
-    0xf42686000e496c60,
-    0x58b9a9c443090502,
-    0xd2b685970505186d,
+    0x24ec8f0eb1bcdc19,
+    0x938f50719aa5232b,
+    0xae61d4ec32bc5cc1,
+    0xd2da0713461d7c2e,
 ];

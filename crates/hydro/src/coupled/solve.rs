@@ -861,7 +861,11 @@ struct KernelStore {
 
 /// Most kernel entries (ω × stations × distinct sin μ) kept for a whole
 /// sweep (24 bytes each: 48 MB); a larger sweep recomputes a heading's
-/// kernels when it comes.
+/// kernels when it comes. The same bound applies to the station phases
+/// e^{−ikx cos μ} kept per (heading, ω) (headings × ω × stations, 16 bytes
+/// each) and to the factors e^{kz} of the contour points shared by the
+/// headings (ω × contour points, 8 bytes each); beyond, they are formed
+/// per row or per heading.
 pub const KERNEL_CACHE_ENTRIES: usize = 2_000_000;
 
 impl KernelStore {
@@ -956,7 +960,9 @@ impl KernelStore {
 /// [`super::excitation::diffraction_weights`]): they depend only on the
 /// geometry of a potential (points, normals, lengths), k and sin μ, so they
 /// are computed once per distinct geometry and kernel set (sin μ, ω) and
-/// shared between speeds, mirror-twin stations and frequencies.
+/// shared between speeds, mirror-twin stations and frequencies (their
+/// factor e^{kz} dl once per geometry and ω); the sums K_D = 2 Σ ψ_j w_j
+/// once per section vector, station and kernel set.
 ///
 /// Each section vector met (`Arc<Vec<SectionHydro>>`, kept alive here so
 /// that its address identifies it) gets a geometry id per station, once;
@@ -1050,8 +1056,9 @@ const DENSE_KERNELS: usize = 65_536;
 /// conditions come (same values).
 pub const KERNELS_BUDGET: usize = 1_000_000;
 
-/// Most diffraction weights cached at once (8 bytes each: 32 MB); beyond,
-/// the cache is emptied and refilled as conditions come (same values).
+/// Most diffraction weights and their factors e^{kz} dl cached at once
+/// (8 bytes each: 32 MB); beyond, the cache is emptied and refilled as
+/// conditions come (same values).
 pub const WEIGHTS_BUDGET: usize = 4_000_000;
 
 impl DiffractionWeights {
@@ -1312,9 +1319,9 @@ pub const EXACT_CACHE_FREQUENCIES: usize = 512;
 /// [`solve_with_cache`] with the rows handed one by one to `sink`, in the
 /// order speed, heading, frequency, as they are solved, instead of
 /// collected: memory does not grow with the number of rows (kernels,
-/// diffraction weights and exact section results are cached within
-/// [`KERNEL_CACHE_ENTRIES`], [`WEIGHTS_BUDGET`] and
-/// [`EXACT_CACHE_FREQUENCIES`]). `sink` returns `ControlFlow::Break` to
+/// diffraction weights, diffraction kernels K_D and exact section results
+/// are cached within [`KERNEL_CACHE_ENTRIES`], [`WEIGHTS_BUDGET`],
+/// [`KERNELS_BUDGET`] and [`EXACT_CACHE_FREQUENCIES`]). `sink` returns `ControlFlow::Break` to
 /// stop (e.g. after a write error); the summary then says `stopped`.
 pub fn solve_streaming(
     model: &StripModel,
