@@ -1047,9 +1047,10 @@ struct DiffractionWeights {
 }
 
 /// Most K_D entries (stations × kernel sets) of one section vector's
-/// dense table (16 bytes each: 1 MB); a sweep with more keeps them in the
-/// hash map.
-const DENSE_KERNELS: usize = 65_536;
+/// dense table (16 bytes each: 128 kB, allocated when the vector is first
+/// met, so that a sweep meeting many vectors once each does not allocate
+/// much per row); a sweep with more keeps them in the hash map.
+const DENSE_KERNELS: usize = 8192;
 
 /// Most diffraction kernels K_D cached at once (about 40 bytes each with
 /// their keys: 40 MB); beyond, the cache is emptied and refilled as
@@ -2157,4 +2158,45 @@ fn solve2(
         (f[0] * m[(1, 1)] - m[(0, 1)] * f[1]) / det,
         (m[(0, 0)] * f[1] - m[(1, 0)] * f[0]) / det,
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn diffraction_kernel_caches_give_the_direct_kernel() {
+        // the dense table (2 kernel sets) and the hash map (a table too
+        // large for DENSE_KERNELS), on a miss and on a hit, against
+        // diffraction_kernel of each potential, bit for bit
+        let hull = crate::Hull::wigley(crate::WigleyVariant::III, 11).unwrap();
+        let model = StripModel::from_hull(&hull).unwrap();
+        let provider = crate::coupled::DirectSections::auto();
+        let mut cache = SectionCache::new();
+        let secs = cache.get(&model, &provider, 6.0).unwrap();
+        let classes = station_classes(&model);
+        let mut dense = DiffractionWeights::new(&classes, 2);
+        let mut hashed = DiffractionWeights::new(&classes, DENSE_KERNELS);
+        let mut checked = 0;
+        for _ in 0..2 {
+            for (set, (k, sin_mu)) in [(2.0, 0.0), (2.0, 0.5)].into_iter().enumerate() {
+                for w in [&mut dense, &mut hashed] {
+                    let ids = w.ids(&secs);
+                    for (s, h) in secs.iter().enumerate() {
+                        let (Some(pot), Some(id)) = (&h.potential, ids.ids[s]) else {
+                            continue;
+                        };
+                        let got = w.kernel(&secs, ids.slot, s, id, set, k, sin_mu).unwrap();
+                        let want = super::super::excitation::diffraction_kernel(pot, k, sin_mu);
+                        assert_eq!(got.re.to_bits(), want.re.to_bits(), "{s} {set}");
+                        assert_eq!(got.im.to_bits(), want.im.to_bits(), "{s} {set}");
+                        checked += 1;
+                    }
+                }
+            }
+        }
+        assert!(checked >= 8 * 9, "{checked}");
+        assert!(!dense.dense.is_empty() && dense.kernels.is_empty());
+        assert!(hashed.dense.is_empty() && !hashed.kernels.is_empty());
+    }
 }
