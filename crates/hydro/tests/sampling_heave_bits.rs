@@ -23,7 +23,18 @@
 //! step kept once the tangent steps fail. The issue 9 job moved by at most
 //! 2.0e-6 (one Wigley station whose fit now converges instead of stopping
 //! at 40 iterations); its difference from the exact sweep is unchanged
-//! (7.6e-6).
+//! (7.6e-6). The vectorised dot products' remainder order was then made
+//! the same for blocked and single columns (rounding-level).
+//!
+//! Re-recorded on branch rows20 (issue 9 point 8, cheaper rows) after two
+//! rounding-level changes: J0, J1 of the longitudinal kernels on short
+//! segments (|β| < 0.05, sin μ ≠ 0) in the midpoint form Ē tanh(x)/x
+//! instead of the 9-term Taylor series, and the diffraction weights as
+//! [n_z cos − n_y sin μ sin](e^{kz} dl) with the factor e^{kz} dl shared by
+//! the headings (one rounding in another order). The issue 9 job's rows
+//! (`SEAKEEP_JOB_DUMP`) moved by at most 6.8e-16 absolute, 2.7e-16 of the
+//! largest heave or pitch of the sweep (2.6e-14 relative on a beam-seas
+//! pitch 5e-4 of that largest one).
 
 use hydro::coupled::*;
 use hydro::{Hull, WigleyVariant};
@@ -84,8 +95,8 @@ fn heave_sampling_results_are_unchanged_bit_for_bit() {
 }
 
 const EXPECTED: [u64; 4] = [
-    0x30921f4bccf8b374,
-    0x38c64ae528dbf988,
-    0x0bd948868019beb0,
-    0x9c2910112b222e40,
+    0x8d580d05b54ed6e0,
+    0xa7f36fd6a92809cb,
+    0x1e1fada738015e4f,
+    0x04f80d957a786e12,
 ];

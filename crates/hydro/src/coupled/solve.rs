@@ -5,7 +5,10 @@
 use nalgebra::{Matrix2, Vector2};
 use num_complex::Complex64;
 
-use super::excitation::{diffraction_weights, wave_kernels, weighted_potential_sum};
+use super::excitation::{
+    contour_decay, diffraction_decay, diffraction_weights_from_decay, wave_kernels_with_decay,
+    weighted_potential_sum,
+};
 use super::model::StripModel;
 use super::provider::{
     GridSample, SectionCache, SectionHydro, SectionProvider, interpolate_potential_n,
@@ -545,7 +548,7 @@ fn excitation(
     secs: &Arc<Vec<SectionHydro>>,
     interpolated: Option<&Interpolated>,
     kernels: &HeadingKernels,
-    wave: &WaveTerms,
+    wave: &WaveTerms<'_>,
     omega_e_rad_s: f64,
     speed_m_s: f64,
     options: &CoupledOptions,
@@ -615,23 +618,21 @@ fn excitation(
                     reason: "the STF diffraction force needs the 2D radiation potential, which this section method does not provide; use ExcitationModel::RelativeMotion".into(),
                 }
                 };
-                let mut kernel = |sections: &Arc<Vec<SectionHydro>>, id: Option<usize>| {
-                    let pot = sections
-                        .get(idx)
-                        .and_then(|h| h.potential.as_ref())
-                        .ok_or_else(missing)?;
-                    match id {
-                        Some(id) => {
-                            let w = weights
-                                .get(id, wave.kernel_set, k, sin_mu)
-                                .ok_or_else(missing)?;
-                            Ok::<_, HydroError>(weighted_potential_sum(pot, w))
-                        }
+                let mut kernel = |sections: &Arc<Vec<SectionHydro>>, ids: Option<&SectionIds>| {
+                    match ids.and_then(|ids| Some((ids.slot, ids.ids.get(idx).copied()??))) {
+                        Some((slot, id)) => weights
+                            .kernel(sections, slot, idx, id, wave.kernel_set, k, sin_mu)
+                            .ok_or_else(missing),
                         // an interpolated potential: its kernel, uncached
-                        None => Ok(super::excitation::diffraction_kernel(pot, k, sin_mu)),
+                        None => {
+                            let pot = sections
+                                .get(idx)
+                                .and_then(|h| h.potential.as_ref())
+                                .ok_or_else(missing)?;
+                            Ok(super::excitation::diffraction_kernel(pot, k, sin_mu))
+                        }
                     }
                 };
-                let id_of = |ids: &SectionIds| ids.ids.get(idx).copied().flatten();
                 let twin_of = |ids: &SectionIds| ids.twin.get(idx).copied().flatten();
                 let mixed = match (interpolated, &grid_ids) {
                     (Some(t), Some(gids)) if t.mixed.get(idx) == Some(&true) => Some((t, gids)),
@@ -656,11 +657,11 @@ fn excitation(
                     (None, Some((t, gids))) => {
                         let mut kd = Complex64::new(0.0, 0.0);
                         for ((grid, &wa), ids) in t.grid.iter().zip(&t.weights).zip(gids) {
-                            kd += wa * kernel(grid, id_of(ids))?;
+                            kd += wa * kernel(grid, Some(ids))?;
                         }
                         kd
                     }
-                    (None, None) => kernel(secs, own_ids.as_deref().and_then(id_of))?,
+                    (None, None) => kernel(secs, own_ids.as_deref())?,
                 };
                 if let Some(m) = kd_memo.get_mut(idx) {
                     *m = Some(kd);
@@ -724,7 +725,7 @@ fn excitation(
 
 /// The wave quantities of one (heading, ω) pair.
 #[derive(Debug, Clone)]
-struct WaveTerms {
+struct WaveTerms<'a> {
     omega_rad_s: f64,
     k_rad_m: f64,
     sin_mu: f64,
@@ -733,8 +734,9 @@ struct WaveTerms {
     omega_index: usize,
     /// Key of the diffraction weights: one per distinct (sin μ, ω).
     kernel_set: usize,
-    /// e^{−ikx cos μ} per station.
-    phase: Vec<Complex64>,
+    /// e^{−ikx cos μ} per station (formed once per (heading, ω) and shared
+    /// by the speeds).
+    phase: &'a [Complex64],
 }
 
 /// Station classes: classes[i] is the first station whose contour equals
@@ -789,12 +791,22 @@ struct HeadingKernels {
 }
 
 impl HeadingKernels {
-    fn new(model: &StripModel, classes: &[usize], omegas: &[f64], sin_mu: f64) -> Self {
+    /// The kernels at `sin_mu`; `decay[ω index][station]`, when given, holds
+    /// e^{kz} of the station's contour points (empty for the twins and
+    /// degenerate stations), shared by the headings.
+    fn new(
+        model: &StripModel,
+        classes: &[usize],
+        omegas: &[f64],
+        sin_mu: f64,
+        decay: Option<&[Vec<Vec<f64>>]>,
+    ) -> Self {
         let g = model.g_m_s2;
         let st = &model.stations;
         let mut froude_krylov = Vec::with_capacity(omegas.len());
         let mut longitudinal = Vec::with_capacity(omegas.len());
-        for &w in omegas {
+        let mut own = Vec::new();
+        for (wi, &w) in omegas.iter().enumerate() {
             let k = w * w / g;
             let mut kfk = vec![0.0; st.len()];
             let mut lon = vec![(0.0, 0.0); st.len()];
@@ -804,7 +816,14 @@ impl HeadingKernels {
                         kfk[i] = kfk[classes[i]];
                         lon[i] = lon[classes[i]];
                     } else {
-                        let (f, k1, k15) = wave_kernels(&s.contour_m, k, sin_mu);
+                        let d = match decay.and_then(|d| d.get(wi)?.get(i)) {
+                            Some(d) => d.as_slice(),
+                            None => {
+                                contour_decay(&s.contour_m, k, &mut own);
+                                own.as_slice()
+                            }
+                        };
+                        let (f, k1, k15) = wave_kernels_with_decay(&s.contour_m, d, k, sin_mu);
                         kfk[i] = f;
                         lon[i] = (k1, k15);
                     }
@@ -832,11 +851,21 @@ struct KernelStore {
     /// Cached kernels per sin index (all, or the last one used).
     cached: Vec<Option<Arc<HeadingKernels>>>,
     keep_all: bool,
+    /// e^{kz} at the contour points, [ω index][station] (empty for twins
+    /// and degenerate stations), formed with the first heading's kernels
+    /// and shared by the other sin μ while the kernels are all kept and
+    /// the points fit in [`KERNEL_CACHE_ENTRIES`].
+    decay: Option<Vec<Vec<Vec<f64>>>>,
+    share_decay: bool,
 }
 
 /// Most kernel entries (ω × stations × distinct sin μ) kept for a whole
 /// sweep (24 bytes each: 48 MB); a larger sweep recomputes a heading's
-/// kernels when it comes.
+/// kernels when it comes. The same bound applies to the station phases
+/// e^{−ikx cos μ} kept per (heading, ω) (headings × ω × stations, 16 bytes
+/// each) and to the factors e^{kz} of the contour points shared by the
+/// headings (ω × contour points, 8 bytes each); beyond, they are formed
+/// per row or per heading.
 pub const KERNEL_CACHE_ENTRIES: usize = 2_000_000;
 
 impl KernelStore {
@@ -860,12 +889,26 @@ impl KernelStore {
             .len()
             .saturating_mul(conditions.omegas_rad_s.len())
             .saturating_mul(model.stations.len());
+        let keep_all = entries <= KERNEL_CACHE_ENTRIES;
+        let points = model
+            .stations
+            .iter()
+            .map(|s| s.contour_m.len())
+            .sum::<usize>()
+            .saturating_mul(conditions.omegas_rad_s.len());
         Self {
             cached: vec![None; sin_values.len()],
+            share_decay: keep_all && sin_values.len() > 1 && points <= KERNEL_CACHE_ENTRIES,
             sin_values,
             heading_sin,
-            keep_all: entries <= KERNEL_CACHE_ENTRIES,
+            keep_all,
+            decay: None,
         }
+    }
+
+    /// Number of distinct sin μ.
+    fn sin_count(&self) -> usize {
+        self.sin_values.len()
     }
 
     fn get(
@@ -883,7 +926,31 @@ impl KernelStore {
             self.cached.iter_mut().for_each(|c| *c = None);
         }
         let sin_mu = f64::from_bits(self.sin_values[si]);
-        let k = Arc::new(HeadingKernels::new(model, classes, omegas, sin_mu));
+        if self.share_decay && self.decay.is_none() {
+            let g = model.g_m_s2;
+            self.decay = Some(
+                omegas
+                    .iter()
+                    .map(|&w| {
+                        let k = w * w / g;
+                        model
+                            .stations
+                            .iter()
+                            .enumerate()
+                            .map(|(i, s)| {
+                                let mut d = Vec::new();
+                                if !s.degenerate && classes[i] == i {
+                                    contour_decay(&s.contour_m, k, &mut d);
+                                }
+                                d
+                            })
+                            .collect()
+                    })
+                    .collect(),
+            );
+        }
+        let decay = self.decay.as_deref();
+        let k = Arc::new(HeadingKernels::new(model, classes, omegas, sin_mu, decay));
         self.cached[si] = Some(Arc::clone(&k));
         (si, k)
     }
@@ -893,7 +960,9 @@ impl KernelStore {
 /// [`super::excitation::diffraction_weights`]): they depend only on the
 /// geometry of a potential (points, normals, lengths), k and sin μ, so they
 /// are computed once per distinct geometry and kernel set (sin μ, ω) and
-/// shared between speeds, mirror-twin stations and frequencies.
+/// shared between speeds, mirror-twin stations and frequencies (their
+/// factor e^{kz} dl once per geometry and ω); the sums K_D = 2 Σ ψ_j w_j
+/// once per section vector, station and kernel set.
 ///
 /// Each section vector met (`Arc<Vec<SectionHydro>>`, kept alive here so
 /// that its address identifies it) gets a geometry id per station, once;
@@ -911,6 +980,9 @@ type KnownSections = (Arc<Vec<SectionHydro>>, Arc<SectionIds>);
 struct SectionIds {
     ids: Vec<Option<usize>>,
     twin: Vec<Option<usize>>,
+    /// Dense index of the section vector (its row of
+    /// [`DiffractionWeights`]' kernel table).
+    slot: usize,
 }
 
 /// A hasher for the small integer keys of the solver's caches (section
@@ -950,30 +1022,67 @@ struct DiffractionWeights {
     by_class: Vec<Vec<usize>>,
     /// weights[(id, kernel set)].
     weights: IntMap<(usize, usize), Vec<f64>>,
-    /// Number of weights stored (bounded by [`WEIGHTS_BUDGET`]).
+    /// The heading-independent factors e^{kz} dl of the weights per
+    /// (geometry id, k bits), shared by the kernel sets of one ω.
+    decay: IntMap<(usize, u64), Vec<f64>>,
+    /// Number of weights and factors stored (bounded by [`WEIGHTS_BUDGET`]).
     stored: usize,
+    /// K_D = 2 Σ ψ_j w_j per (section vector address, station, kernel
+    /// set): a potential of a known section vector and a kernel set give
+    /// the same sum in every row that meets them (the speeds and headings
+    /// whose |ωe| share a grid frequency of their stencils, and the
+    /// headings μ, 180° − μ), so it is formed once. At most
+    /// [`KERNELS_BUDGET`] entries.
+    kernels: IntMap<(usize, usize, usize), Complex64>,
+    /// The same K_D in a table per section vector slot, indexed
+    /// station × `n_sets` + kernel set (NaN: not formed yet), when a
+    /// vector's table has at most [`DENSE_KERNELS`] entries: an index
+    /// instead of a hash lookup per station and grid frequency of a row.
+    dense: Vec<Vec<Complex64>>,
+    /// Entries allocated in `dense` (with `kernels`, at most
+    /// [`KERNELS_BUDGET`]).
+    dense_stored: usize,
+    /// Number of kernel sets (distinct sin μ × ω).
+    n_sets: usize,
 }
 
-/// Most diffraction weights cached at once (8 bytes each: 32 MB); beyond,
-/// the cache is emptied and refilled as conditions come (same values).
+/// Most K_D entries (stations × kernel sets) of one section vector's
+/// dense table (16 bytes each: 128 kB, allocated when the vector is first
+/// met, so that a sweep meeting many vectors once each does not allocate
+/// much per row); a sweep with more keeps them in the hash map.
+const DENSE_KERNELS: usize = 8192;
+
+/// Most diffraction kernels K_D cached at once (about 40 bytes each with
+/// their keys: 40 MB); beyond, the cache is emptied and refilled as
+/// conditions come (same values).
+pub const KERNELS_BUDGET: usize = 1_000_000;
+
+/// Most diffraction weights and their factors e^{kz} dl cached at once
+/// (8 bytes each: 32 MB); beyond, the cache is emptied and refilled as
+/// conditions come (same values).
 pub const WEIGHTS_BUDGET: usize = 4_000_000;
 
 impl DiffractionWeights {
-    fn new(classes: &[usize]) -> Self {
+    fn new(classes: &[usize], n_sets: usize) -> Self {
         Self {
             classes: classes.to_vec(),
             ids: IntMap::default(),
             owners: Vec::new(),
             by_class: vec![Vec::new(); classes.len()],
             weights: IntMap::default(),
+            decay: IntMap::default(),
             stored: 0,
+            kernels: IntMap::default(),
+            dense: Vec::new(),
+            dense_stored: 0,
+            n_sets,
         }
     }
 
     /// Forget every section vector and weight (when the section cache is
     /// emptied).
     fn clear(&mut self) {
-        *self = Self::new(&self.classes);
+        *self = Self::new(&self.classes, self.n_sets);
     }
 
     fn geometry(&self, id: usize) -> Option<&sections::ContourPotential> {
@@ -1020,7 +1129,8 @@ impl DiffractionWeights {
                 same.then_some(c)
             })
             .collect();
-        let ids = Arc::new(SectionIds { ids, twin });
+        let slot = self.ids.len();
+        let ids = Arc::new(SectionIds { ids, twin, slot });
         self.ids.insert(key, (Arc::clone(secs), Arc::clone(&ids)));
         ids
     }
@@ -1031,16 +1141,93 @@ impl DiffractionWeights {
         if !self.weights.contains_key(&key) {
             let (v, s) = self.owners.get(id)?;
             let pot = v.get(*s)?.potential.as_ref()?;
-            let mut w = Vec::new();
-            diffraction_weights(pot, k_rad_m, sin_mu, &mut w);
-            if self.stored + w.len() > WEIGHTS_BUDGET {
+            if self.stored + 2 * pot.points_m.len() > WEIGHTS_BUDGET {
                 self.weights = IntMap::default();
+                self.decay = IntMap::default();
                 self.stored = 0;
             }
+            let decay = self
+                .decay
+                .entry((id, k_rad_m.to_bits()))
+                .or_insert_with(|| {
+                    let mut d = Vec::new();
+                    diffraction_decay(pot, k_rad_m, &mut d);
+                    self.stored += d.len();
+                    d
+                });
+            let mut w = Vec::new();
+            diffraction_weights_from_decay(pot, k_rad_m, sin_mu, decay, &mut w);
             self.stored += w.len();
             self.weights.insert(key, w);
         }
         self.weights.get(&key).map(Vec::as_slice)
+    }
+
+    /// K_D of station `station`'s potential in `sections` (a vector met by
+    /// [`Self::ids`], kept alive in `ids`, so that its address identifies
+    /// it; geometry id `id`) for `kernel_set` at (k, sin μ):
+    /// [`weighted_potential_sum`] with the weights of [`Self::get`], cached.
+    #[allow(clippy::too_many_arguments)]
+    fn kernel(
+        &mut self,
+        sections: &Arc<Vec<SectionHydro>>,
+        slot: usize,
+        station: usize,
+        id: usize,
+        kernel_set: usize,
+        k_rad_m: f64,
+        sin_mu: f64,
+    ) -> Option<Complex64> {
+        let stations = self.classes.len();
+        let table = stations.saturating_mul(self.n_sets);
+        let dense = station < stations && kernel_set < self.n_sets && table <= DENSE_KERNELS;
+        if dense {
+            let at = station * self.n_sets + kernel_set;
+            if let Some(kd) = self.dense.get(slot).and_then(|t| t.get(at))
+                && !kd.re.is_nan()
+            {
+                return Some(*kd);
+            }
+            let kd = self.form_kernel(sections, station, id, kernel_set, k_rad_m, sin_mu)?;
+            if self.dense.len() <= slot {
+                self.dense.resize_with(slot + 1, Vec::new);
+            }
+            if self.dense[slot].is_empty() {
+                if self.dense_stored + self.kernels.len() + table > KERNELS_BUDGET {
+                    self.dense.iter_mut().for_each(|t| *t = Vec::new());
+                    self.dense_stored = 0;
+                }
+                self.dense[slot] = vec![Complex64::new(f64::NAN, 0.0); table];
+                self.dense_stored += table;
+            }
+            self.dense[slot][at] = kd;
+            return Some(kd);
+        }
+        let key = (Arc::as_ptr(sections) as usize, station, kernel_set);
+        if let Some(&kd) = self.kernels.get(&key) {
+            return Some(kd);
+        }
+        let kd = self.form_kernel(sections, station, id, kernel_set, k_rad_m, sin_mu)?;
+        if self.kernels.len() >= KERNELS_BUDGET {
+            self.kernels = IntMap::default();
+        }
+        self.kernels.insert(key, kd);
+        Some(kd)
+    }
+
+    /// K_D of [`Self::kernel`], not cached.
+    fn form_kernel(
+        &mut self,
+        sections: &Arc<Vec<SectionHydro>>,
+        station: usize,
+        id: usize,
+        kernel_set: usize,
+        k_rad_m: f64,
+        sin_mu: f64,
+    ) -> Option<Complex64> {
+        let w = self.get(id, kernel_set, k_rad_m, sin_mu)?;
+        let pot = sections.get(station)?.potential.as_ref()?;
+        Some(weighted_potential_sum(pot, w))
     }
 }
 
@@ -1133,9 +1320,9 @@ pub const EXACT_CACHE_FREQUENCIES: usize = 512;
 /// [`solve_with_cache`] with the rows handed one by one to `sink`, in the
 /// order speed, heading, frequency, as they are solved, instead of
 /// collected: memory does not grow with the number of rows (kernels,
-/// diffraction weights and exact section results are cached within
-/// [`KERNEL_CACHE_ENTRIES`], [`WEIGHTS_BUDGET`] and
-/// [`EXACT_CACHE_FREQUENCIES`]). `sink` returns `ControlFlow::Break` to
+/// diffraction weights, diffraction kernels K_D and exact section results
+/// are cached within [`KERNEL_CACHE_ENTRIES`], [`WEIGHTS_BUDGET`],
+/// [`KERNELS_BUDGET`] and [`EXACT_CACHE_FREQUENCIES`]). `sink` returns `ControlFlow::Break` to
 /// stop (e.g. after a write error); the summary then says `stopped`.
 pub fn solve_streaming(
     model: &StripModel,
@@ -1203,8 +1390,8 @@ pub fn solve_streaming(
     let grid_len = grid.as_ref().map_or(0, |gr| gr.omegas_rad_s.len());
     let classes = station_classes(model);
     let mut kernels = KernelStore::new(model, conditions);
-    let mut weights = DiffractionWeights::new(&classes);
     let n_omega = conditions.omegas_rad_s.len();
+    let mut weights = DiffractionWeights::new(&classes, kernels.sin_count() * n_omega);
     let mut skipped = Vec::new();
     let mut station_methods: Vec<crate::section_choice::StationMethod> = model
         .stations
@@ -1221,6 +1408,41 @@ pub fn solve_streaming(
             frequencies_chart: 0,
         })
         .collect();
+    // e^{−ikx cos μ} per (heading, ω) and station, formed once and shared
+    // by the speeds while they fit in KERNEL_CACHE_ENTRIES (else per row)
+    let station_phase = |mu_deg: f64, w: f64, out: &mut Vec<Complex64>| {
+        let (_, cos_mu) = mu_deg.to_radians().sin_cos();
+        let k = w * w / g;
+        out.clear();
+        out.extend(
+            model
+                .stations
+                .iter()
+                .map(|s| Complex64::from_polar(1.0, -k * s.x_m * cos_mu)),
+        );
+    };
+    let keep_phases = conditions
+        .headings_deg
+        .len()
+        .saturating_mul(n_omega)
+        .saturating_mul(model.stations.len())
+        <= KERNEL_CACHE_ENTRIES;
+    let phases: Vec<Vec<Complex64>> = if keep_phases {
+        conditions
+            .headings_deg
+            .iter()
+            .flat_map(|&mu_deg| {
+                conditions.omegas_rad_s.iter().map(move |&w| {
+                    let mut v = Vec::new();
+                    station_phase(mu_deg, w, &mut v);
+                    v
+                })
+            })
+            .collect()
+    } else {
+        Vec::new()
+    };
+    let mut row_phase: Vec<Complex64> = Vec::new();
     let mut counted: std::collections::HashSet<u64> = std::collections::HashSet::new();
     let mut rows = 0usize;
     let mut stopped = false;
@@ -1303,11 +1525,12 @@ pub fn solve_streaming(
                     cos_mu,
                     omega_index: wi,
                     kernel_set: sin_index * n_omega + wi,
-                    phase: model
-                        .stations
-                        .iter()
-                        .map(|s| Complex64::from_polar(1.0, -k * s.x_m * cos_mu))
-                        .collect(),
+                    phase: if keep_phases {
+                        &phases[hi * n_omega + wi]
+                    } else {
+                        station_phase(mu_deg, w, &mut row_phase);
+                        &row_phase
+                    },
                 };
                 let exc = excitation(
                     model,
@@ -1935,4 +2158,45 @@ fn solve2(
         (f[0] * m[(1, 1)] - m[(0, 1)] * f[1]) / det,
         (m[(0, 0)] * f[1] - m[(1, 0)] * f[0]) / det,
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn diffraction_kernel_caches_give_the_direct_kernel() {
+        // the dense table (2 kernel sets) and the hash map (a table too
+        // large for DENSE_KERNELS), on a miss and on a hit, against
+        // diffraction_kernel of each potential, bit for bit
+        let hull = crate::Hull::wigley(crate::WigleyVariant::III, 11).unwrap();
+        let model = StripModel::from_hull(&hull).unwrap();
+        let provider = crate::coupled::DirectSections::auto();
+        let mut cache = SectionCache::new();
+        let secs = cache.get(&model, &provider, 6.0).unwrap();
+        let classes = station_classes(&model);
+        let mut dense = DiffractionWeights::new(&classes, 2);
+        let mut hashed = DiffractionWeights::new(&classes, DENSE_KERNELS);
+        let mut checked = 0;
+        for _ in 0..2 {
+            for (set, (k, sin_mu)) in [(2.0, 0.0), (2.0, 0.5)].into_iter().enumerate() {
+                for w in [&mut dense, &mut hashed] {
+                    let ids = w.ids(&secs);
+                    for (s, h) in secs.iter().enumerate() {
+                        let (Some(pot), Some(id)) = (&h.potential, ids.ids[s]) else {
+                            continue;
+                        };
+                        let got = w.kernel(&secs, ids.slot, s, id, set, k, sin_mu).unwrap();
+                        let want = super::super::excitation::diffraction_kernel(pot, k, sin_mu);
+                        assert_eq!(got.re.to_bits(), want.re.to_bits(), "{s} {set}");
+                        assert_eq!(got.im.to_bits(), want.im.to_bits(), "{s} {set}");
+                        checked += 1;
+                    }
+                }
+            }
+        }
+        assert!(checked >= 8 * 9, "{checked}");
+        assert!(!dense.dense.is_empty() && dense.kernels.is_empty());
+        assert!(hashed.dense.is_empty() && !hashed.kernels.is_empty());
+    }
 }
