@@ -62,6 +62,7 @@ pub const CASES: &[(&str, CaseFn)] = &[
     ("wigley3_fn03_forced_heave", coupled::forced_heave),
     ("wigley3_fn03_wave_loads", coupled::wave_loads),
     ("wigley3_forward_speed_heave", coupled::forward_speed_heave),
+    ("kvlcc2_roll_decay_ikeda", real_ship::kvlcc2_roll_decay_ikeda),
     ("s175_hydrostatics", real_ship::s175_hydrostatics),
     ("s175_veres_heave_pitch", real_ship::s175_veres_heave_pitch),
     (
@@ -165,6 +166,130 @@ mod real_ship {
         out.notes.push(format!(
             "hydro::Hull::from_toml_str(hulls/s175.toml, {} stations), hydro::Hydrostatics::of",
             h.stations.len()
+        ));
+        Ok(out)
+    }
+
+    /// KVLCC2 model (1:68) roll damping by Ikeda's method with the wave part
+    /// (`hydro::roll_damping::RollDampingModel`, as `seakeep roll-damping`)
+    /// at the measured roll frequency and 5 degrees, against the equivalent
+    /// linear damping B_e5 of SSPA's roll decay tests. Two hulls: the hull
+    /// file as it is (all 21 stations) and the same without the end
+    /// stations 0, 1 and 20, where Ikeda's eddy formula is undefined at
+    /// this roll axis (suffix `_stations_2_to_19`).
+    pub fn kvlcc2_roll_decay_ikeda(l: &LoadedCase) -> Result<Computed, ComputeError> {
+        use hydro::roll_damping::{RollCondition, RollDampingModel};
+        let hull = hull_file(l)?;
+        let input = |k: &str| l.case.input_f64(k).map_err(ComputeError::Failed);
+        let phi = input("roll_amplitude_deg")?.to_radians();
+        let omega = input("omega_rad_s")?;
+        let speed_run3 = input("speed_run3_m_s")?;
+        let table_rb = l
+            .case
+            .input_f64s("table_bilge_radius_m")
+            .map_err(ComputeError::Failed)?;
+        let mut out = Computed::default();
+        let hs = Hydrostatics::of(&hull).map_err(failed)?;
+        out.scalars.insert("volume_m3".into(), hs.volume_m3);
+        out.scalars.insert("gm_t_m".into(), hs.gm_t_m);
+        out.extras.insert("kb_m".into(), hs.kb_m);
+        out.extras.insert("bm_t_m".into(), hs.bm_t_m);
+        out.extras
+            .insert("block_coefficient".into(), hs.block_coefficient);
+        // stations 0, 1 and 20 are outside the validity of Ikeda's eddy
+        // formula at this roll axis (case.toml): the variant without them
+        let mut inner = hull.clone();
+        let last = inner.stations.len() - 1;
+        inner.stations.truncate(last);
+        inner.stations.drain(..2);
+        let hs_inner = Hydrostatics::of(&inner).map_err(failed)?;
+        out.extras
+            .insert("volume_m3_stations_2_to_19".into(), hs_inner.volume_m3);
+        let conditions = [
+            ("fn0_run1", 0.0),
+            ("fn0_run2", 0.0),
+            ("fn014_run3", speed_run3),
+        ];
+        for (suffix, h, rb) in [
+            ("", &hull, &table_rb[..]),
+            ("_stations_2_to_19", &inner, &table_rb[2..table_rb.len() - 1]),
+        ] {
+            let model = match RollDampingModel::new(h) {
+                Ok(m) => m,
+                Err(e) => {
+                    out.notes
+                        .push(format!("hull{suffix}: RollDampingModel::new refused: {e}"));
+                    continue;
+                }
+            };
+            for n in model.notes() {
+                out.notes.push(format!("hull{suffix}: {n}"));
+            }
+            for (name, u) in conditions {
+                let c = RollCondition {
+                    roll_amplitude_rad: phi,
+                    omega_rad_s: omega,
+                    speed_m_s: u,
+                };
+                match model.row(&c) {
+                    Ok(r) => {
+                        let v = &r.viscous;
+                        out.scalars
+                            .insert(format!("b44_total_{name}{suffix}"), r.b44_total_n_m_s_per_rad);
+                        for (part, b) in [
+                            ("wave", r.b44_wave_n_m_s_per_rad),
+                            ("friction", v.b44_friction_n_m_s_per_rad),
+                            ("eddy", v.b44_eddy_n_m_s_per_rad),
+                            ("lift", v.b44_lift_n_m_s_per_rad),
+                            ("bilge_keel", v.b44_bilge_keel_n_m_s_per_rad),
+                        ] {
+                            out.extras
+                                .insert(format!("b44_{part}_{name}{suffix}_n_m_s_per_rad"), b);
+                        }
+                        out.extras
+                            .insert(format!("b44_total_hat_{name}{suffix}"), r.b44_total_hat);
+                        if let Some(k) = r.fraction_of_critical {
+                            out.extras
+                                .insert(format!("fraction_of_critical_{name}{suffix}"), k);
+                        }
+                    }
+                    Err(e) => out
+                        .notes
+                        .push(format!("hull{suffix}, {name}: seakeep refuses: {e}")),
+                }
+            }
+            // sensitivity: the eddy part with the carrier's tabulated bilge
+            // radii instead of Ikeda's estimate from sigma
+            let mut ship = hydro::ikeda::IkedaShip::from_hull(h);
+            ship.limit_to_sectional_range();
+            if ship.stations.len() == rb.len() {
+                for (st, &r) in ship.stations.iter_mut().zip(rb) {
+                    st.bilge_radius_m = Some(r);
+                }
+                for (name, u) in [("fn0", 0.0), ("fn014", speed_run3)] {
+                    let motion = hydro::ikeda::RollMotion {
+                        roll_amplitude_rad: phi,
+                        omega_rad_s: omega,
+                        speed_m_s: u,
+                    };
+                    match hydro::ikeda::eddy(&ship, &motion) {
+                        Ok(b) => {
+                            out.extras.insert(
+                                format!("b44_eddy_table_bilge_radii_{name}{suffix}_n_m_s_per_rad"),
+                                b,
+                            );
+                        }
+                        Err(e) => out.notes.push(format!(
+                            "hull{suffix}, {name}: eddy part with the table's bilge radii refused: {e}"
+                        )),
+                    }
+                }
+            }
+        }
+        out.notes.push(format!(
+            "hydro::Hull::from_toml_str(hulls/kvlcc2_model.toml, {} stations); hydro::roll_damping::RollDampingModel::row at phi_a = {} deg, omega = {omega} rad/s, U = 0 and {speed_run3} m/s (as seakeep roll-damping); no bilge keels",
+            hull.stations.len(),
+            phi.to_degrees()
         ));
         Ok(out)
     }

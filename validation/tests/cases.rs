@@ -88,6 +88,7 @@ cases!(
     chart_beta070_added_mass,
     chart_beta070_amplitude_ratio,
     ikeda_eddy_2d_cylinders,
+    kvlcc2_roll_decay_ikeda,
     lewis_faust_testvectors,
     lewis_infinite_frequency_limits,
     operability_still_ship_deck_wetness,
