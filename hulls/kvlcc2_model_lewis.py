@@ -1,6 +1,38 @@
-"""Generate hulls/kvlcc2_model.toml from the carrier's KVLCC2 section table (see provenance)."""
+"""Generate hulls/kvlcc2_model.toml from the KVLCC2 section table of Alexandersson et al. (2021).
+
+Run from anywhere: python3 hulls/kvlcc2_model_lewis.py (writes hulls/kvlcc2_model.toml beside it).
+TABLE is the appendix table 'KVLCC2 section table' (tab:kvlcc2_section_table) of
+github martinlarsalbert/inviscid_CFD_-roll_decay @ 8d0f84c3f4e297e6ebe1972627e89deecfdc36de, appendix.tex,
+copied as printed (LaTeX row separators kept): x from the AP [m], beam [m], T_s [m], sigma [-], OG/d [-],
+R_b [m], a1 [-], a3 [-], model scale 1:68. See hulls/kvlcc2_model.provenance.md.
+"""
 import math
-rows=[[float(v) for v in l.replace('\\\\','').split('&')] for l in open('/tmp/kv/table.txt') if l.strip()]
+import os
+
+TABLE = r"""
+-0.0808 & 0.1712 & 0.0294 & 0.594 & 1.1 & 0.0976 & 0.5341 & 0.0935\\
+0.1494 & 0.4102 & 0.2684 & 0.2433 & 0.1205 & 0.623 & -0.1824 & 0.3651\\
+0.4125 & 0.6151 & 0.3059 & 0.4922 & 0.1058 & 0.6672 & 0.0032 & 0.1916\\
+0.6427 & 0.7394 & 0.3059 & 0.6537 & 0.1058 & 0.6041 & 0.1024 & 0.0836\\
+0.9058 & 0.8259 & 0.3059 & 0.7858 & 0.1058 & 0.5021 & 0.1489 & -0.0002\\
+1.1361 & 0.851 & 0.3059 & 0.878 & 0.1058 & 0.3847 & 0.1542 & -0.0576\\
+1.3663 & 0.8529 & 0.3059 & 0.9445 & 0.1058 & 0.2596 & 0.1482 & -0.0998\\
+1.6294 & 0.8529 & 0.3059 & 0.9838 & 0.1058 & 0.1404 & 0.144 & -0.1255\\
+1.8596 & 0.8529 & 0.3059 & 0.9974 & 0.1058 & 0.0566 & 0.1425 & -0.1345\\
+2.1227 & 0.8529 & 0.3059 & 0.998 & 0.1058 & 0.0499 & 0.1424 & -0.1349\\
+2.3529 & 0.8529 & 0.3059 & 0.998 & 0.1058 & 0.0499 & 0.1424 & -0.1349\\
+2.5866 & 0.8529 & 0.3059 & 0.998 & 0.1058 & 0.0499 & 0.1424 & -0.1349\\
+2.8537 & 0.8529 & 0.3059 & 0.998 & 0.1058 & 0.0499 & 0.1424 & -0.1349\\
+3.0874 & 0.8529 & 0.3059 & 0.998 & 0.1058 & 0.0499 & 0.1424 & -0.1349\\
+3.3211 & 0.8529 & 0.3059 & 0.9979 & 0.1058 & 0.0501 & 0.1424 & -0.1349\\
+3.5882 & 0.8528 & 0.3059 & 0.9912 & 0.1058 & 0.1032 & 0.1431 & -0.1304\\
+3.8219 & 0.8454 & 0.3059 & 0.9701 & 0.1058 & 0.1898 & 0.1416 & -0.1166\\
+4.0556 & 0.8141 & 0.3059 & 0.9358 & 0.1058 & 0.273 & 0.1285 & -0.0949\\
+4.2893 & 0.7078 & 0.3059 & 0.8981 & 0.1058 & 0.3206 & 0.0676 & -0.0718\\
+4.5564 & 0.4148 & 0.3059 & 0.8566 & 0.1058 & 0.2911 & -0.1835 & -0.0438\\
+4.7901 & 0.084 & 0.2379 & 0.4708 & 0.136 & 0.222 & -0.7722 & 0.103\\
+"""
+rows = [[float(v) for v in l.replace("\\\\", "").split("&")] for l in TABLE.splitlines() if l.strip()]
 L=320/68; T=20.8/68; KG=18.6/68; KXX=23.2/68; KZZ=80/68
 XMID=L/2
 N=48
@@ -37,7 +69,7 @@ out.append(f"kzz_m = {KZZ:.6f}")
 out.append("notes = [")
 out.append('  "Sections: Alexandersson, Kjellberg, Mao & Ringsberg (2021), Prediction of roll motion using fully nonlinear potential flow and Ikeda\'s method, ISOPE-2021, appendix table \'KVLCC2 section table\' (21 stations, model scale: x from the AP, beam, T_s, sigma, a1, a3); carrier github martinlarsalbert/inviscid_CFD_-roll_decay @ 8d0f84c3, appendix.tex.",')
 out.append('  "Particulars: SSPA model tests 21337/21338/21340 (Alexandersson & Kjellberg 2021, KVLCC2 roll decay, Mendeley Data doi:10.17632/2stvkyngj9.1), model_test_parameters.csv: Lpp 320 m, T 20.8 m, KG 18.6 m, KXX 23.2 m, KZZ 80 m, scale 68, rho 1000; carrier github martinlarsalbert/Prediction-of-roll-motion-using-fully-nonlinear-potential-flow-and-Ikedas-method @ cce8abde. Divided by 68 here. kyy_m not given (defaulted). mass_kg omitted: free floating on these sections.",')
-out.append('  "Each station is the Lewis contour of its (B, T_s, a1, a3), 49 points, where that contour is a valid hull section; at stations 6-16 the Lewis contour of sigma 0.94-0.998 has a hollow keel deeper than T_s (not representable), so the station is the rectangle with a round bilge of the same B, T_s and sigma (R = Ikeda\'s estimate from sigma); at stations 1 and 20 the Lewis contour crosses the centreplane near the keel and is clipped at y = 0.",')
+out.append('  "Each station is the Lewis contour of its (B, T_s, sigma), 49 points (a1, a3 recomputed by the paper\'s own formulas from the 4-digit B, T_s, sigma; they agree with the table\'s a1, a3 within 2.5e-4), where that contour is a valid hull section; at stations 6-16 the Lewis contour of sigma 0.94-0.998 has a hollow keel deeper than T_s (not representable), so the station is the rectangle with a round bilge of the same B, T_s and sigma (R = Ikeda\'s estimate from sigma); at stations 1 and 20 the Lewis contour loops across the centreplane (outside the Lewis range) and is truncated where it first meets it, at 0.198 / 0.204 m depth instead of T_s = 0.2684 / 0.2379 m. Bilge radii R_b of the table are not used (not part of the format). Provenance: hulls/kvlcc2_model.provenance.md.",')
 out.append("]")
 log=[]
 for i,(x,B,Ts,s,ogd,Rb,a1,a3) in enumerate(rows):
@@ -66,5 +98,5 @@ for i,(x,B,Ts,s,ogd,Rb,a1,a3) in enumerate(rows):
     out.append(f"x_m = {x-XMID:.6f}")
     out.append("points_m = [" + ", ".join(f"[{p[0]:.6f}, {p[1]:.6f}]" for p in pts) + "]")
     log.append((i,kind,round(a1c-a1,6),round(a3c-a3,6)))
-open('/work/wt-kv20/hulls/kvlcc2_model.toml','w').write("\n".join(out)+"\n")
+open(os.path.join(os.path.dirname(os.path.abspath(__file__)), 'kvlcc2_model.toml'),'w').write("\n".join(out)+"\n")
 for l in log: print(l)

@@ -210,6 +210,22 @@ mod real_ship {
             ("fn0_run2", 0.0),
             ("fn014_run3", speed_run3),
         ];
+        // the roll period of the full hull at the measured frequency:
+        // T = 2 pi sqrt((I44 + A44(omega)) / C44), I44 = rho V k_xx^2 (free
+        // floating), C44 = rho g V GM_T; the wave part needs no Ikeda formula
+        let full = RollDampingModel::new(&hull).map_err(failed)?;
+        let (b44_wave, a44) = full.wave_damping(omega).map_err(failed)?;
+        let mass = hull.rho_kg_m3 * hs.volume_m3;
+        let i44 = mass * full.kxx_m().powi(2);
+        let c44 = hull.rho_kg_m3 * G * hs.volume_m3 * hs.gm_t_m;
+        out.scalars.insert(
+            "roll_period_s".into(),
+            2.0 * std::f64::consts::PI * ((i44 + a44) / c44).sqrt(),
+        );
+        out.extras
+            .insert("b44_wave_full_hull_n_m_s_per_rad".into(), b44_wave);
+        out.extras.insert("a44_full_hull_kg_m2".into(), a44);
+        out.extras.insert("i44_kg_m2".into(), i44);
         for (suffix, h, rb) in [
             ("", &hull, &table_rb[..]),
             ("_stations_2_to_19", &inner, &table_rb[2..table_rb.len() - 1]),
