@@ -62,7 +62,10 @@ pub const CASES: &[(&str, CaseFn)] = &[
     ("wigley3_fn03_forced_heave", coupled::forced_heave),
     ("wigley3_fn03_wave_loads", coupled::wave_loads),
     ("wigley3_forward_speed_heave", coupled::forward_speed_heave),
-    ("kvlcc2_roll_decay_ikeda", real_ship::kvlcc2_roll_decay_ikeda),
+    (
+        "kvlcc2_roll_decay_ikeda",
+        real_ship::kvlcc2_roll_decay_ikeda,
+    ),
     ("s175_hydrostatics", real_ship::s175_hydrostatics),
     ("s175_veres_heave_pitch", real_ship::s175_veres_heave_pitch),
     (
@@ -228,7 +231,11 @@ mod real_ship {
         out.extras.insert("i44_kg_m2".into(), i44);
         for (suffix, h, rb) in [
             ("", &hull, &table_rb[..]),
-            ("_stations_2_to_19", &inner, &table_rb[2..table_rb.len() - 1]),
+            (
+                "_stations_2_to_19",
+                &inner,
+                &table_rb[2..table_rb.len() - 1],
+            ),
         ] {
             let model = match RollDampingModel::new(h) {
                 Ok(m) => m,
@@ -250,8 +257,10 @@ mod real_ship {
                 match model.row(&c) {
                     Ok(r) => {
                         let v = &r.viscous;
-                        out.scalars
-                            .insert(format!("b44_total_{name}{suffix}"), r.b44_total_n_m_s_per_rad);
+                        out.scalars.insert(
+                            format!("b44_total_{name}{suffix}"),
+                            r.b44_total_n_m_s_per_rad,
+                        );
                         for (part, b) in [
                             ("wave", r.b44_wave_n_m_s_per_rad),
                             ("friction", v.b44_friction_n_m_s_per_rad),
