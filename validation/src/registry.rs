@@ -191,6 +191,13 @@ mod real_ship {
             .case
             .input_f64s("table_bilge_radius_m")
             .map_err(ComputeError::Failed)?;
+        if table_rb.len() != hull.stations.len() || hull.stations.len() < 5 {
+            return Err(failed(format!(
+                "inputs.table_bilge_radius_m has {} values for a hull of {} stations; need one per station (21)",
+                table_rb.len(),
+                hull.stations.len()
+            )));
+        }
         let mut out = Computed::default();
         let hs = Hydrostatics::of(&hull).map_err(failed)?;
         out.scalars.insert("volume_m3".into(), hs.volume_m3);
