@@ -1072,18 +1072,6 @@ impl Problem {
             .fold(0.0, f64::max)
     }
 
-    /// Weighted sum of squared distances of the points from the curve at
-    /// their mapping angles.
-    fn objective(&self, c: &[f64], psi: &[f64]) -> f64 {
-        (1..self.pts.len() - 1)
-            .map(|i| {
-                let z = eval_z(c, psi[i]);
-                let (ex, ey) = (z[0] - self.pts[i][0], z[1] - self.pts[i][1]);
-                self.w[i] * self.w[i] * (ex * ex + ey * ey)
-            })
-            .sum()
-    }
-
     /// The constrained least-squares step: new c (length of `c`) for the
     /// current angles, rows per point along the current curve's normal
     /// (weight 1) and tangent (weight μ) at ψ_i.
@@ -1144,8 +1132,11 @@ impl Problem {
     /// (Newton on |Z(ψ) − P|²/2 from the current angle, steps ≤ 0.1 rad,
     /// kept in [ψ_{i−1}, π/2] so that ψ stays monotone; the old angle is
     /// kept when Newton does not improve on it).
-    fn project(&self, c: &[f64], psi: &[f64]) -> Vec<f64> {
+    /// Also returns, per point, |Z(ψᵢ) − Pᵢ|² at the returned angle (0 at
+    /// the two end points, which the objective F leaves out).
+    fn project_with_distances(&self, c: &[f64], psi: &[f64]) -> (Vec<f64>, Vec<f64>) {
         let n = self.pts.len();
+        let mut d2_out = vec![0.0; n];
         let mut out = psi.to_vec();
         out[0] = 0.0;
         out[n - 1] = FRAC_PI_2;
@@ -1178,9 +1169,23 @@ impl Problem {
                 }
             }
             let d2_start = d2_start.unwrap_or_else(|| dist2(start, p));
-            out[i] = if dist2(t, p) <= d2_start { t } else { start };
+            let d2_end = dist2(t, p);
+            (out[i], d2_out[i]) = if d2_end <= d2_start {
+                (t, d2_end)
+            } else {
+                (start, d2_start)
+            };
         }
-        out
+        (out, d2_out)
+    }
+
+    /// The objective F: the weighted sum of squared distances of the inner
+    /// points from the curve at their mapping angles, from the distances of
+    /// [`Self::project_with_distances`].
+    fn objective_from(&self, d2: &[f64]) -> f64 {
+        (1..self.pts.len() - 1)
+            .map(|i| self.w[i] * self.w[i] * d2[i])
+            .sum()
     }
 
     /// Alternating fit for the length of `c` (N + 1 unknowns), from the
@@ -1199,8 +1204,9 @@ impl Problem {
         } else {
             c.clone()
         };
-        psi = self.project(&cur, &psi);
-        let mut f = self.objective(&cur, &psi);
+        let (p, d2) = self.project_with_distances(&cur, &psi);
+        psi = p;
+        let mut f = self.objective_from(&d2);
         let mut mu = 0.1;
         let mut converged = false;
         let mut rejected = false;
@@ -1215,8 +1221,8 @@ impl Problem {
             let Some(next) = self.solve(&cur, &psi, mu) else {
                 break;
             };
-            let psi_next = self.project(&next, &psi);
-            let f_next = self.objective(&next, &psi_next);
+            let (psi_next, d2) = self.project_with_distances(&next, &psi);
+            let f_next = self.objective_from(&d2);
             if f_next <= f {
                 let decrease = f - f_next;
                 cur = next;

@@ -358,7 +358,10 @@ impl MappedMultipole {
         let fl = self.form_level(index);
         let haskind_on = k * half_beam(&self.form.coefficients) > XI_HASKIND;
         let np = lev.np;
-        let a: Vec<f64> = fl.s0.iter().zip(&fl.a1).map(|(s, a1)| s - k * a1).collect();
+        // room for the three extra columns of the least squares
+        // ([`sequence`] works in this storage)
+        let mut a: Vec<f64> = Vec::with_capacity((lev.nt + 3) * np);
+        a.extend(fl.s0.iter().zip(&fl.a1).map(|(s, a1)| s - k * a1));
         let force = fl
             .f0
             .iter()
@@ -778,7 +781,8 @@ fn build<'a>(a_map: &[f64], k: f64, lev: &'a Level) -> System<'a> {
         cc[2 + n] = -((2 * n + 1) as f64) * k * an;
     }
     let ne = 2 + nm;
-    let mut a = vec![0.0; nt * np];
+    let mut a = Vec::with_capacity((nt + 3) * np);
+    a.resize(nt * np, 0.0);
     for (dst, s) in a.iter_mut().zip(&lev.stream) {
         let mut acc = s[0];
         for e in 1..ne {
@@ -1001,12 +1005,15 @@ pub(crate) fn reflect_columns(hv: &[f64], beta: f64, rest: &mut [f64], np: usize
     }
 }
 
-fn sequence(sys: &System, b: f64, k: f64) -> Result<Sequence, SectionError> {
+/// The least-squares sequence of `sys`, whose basis matrix `sys.a` it
+/// consumes (the QR works in place; `sys.a` is left empty).
+fn sequence(sys: &mut System, b: f64, k: f64) -> Result<Sequence, SectionError> {
     let (np, nt) = (sys.lev.np, sys.lev.nt);
     // The basis columns and, transformed along, the extra columns u, v, x
-    // (one matrix of nt + 3 columns, column-major).
-    let mut m = Vec::with_capacity((nt + 3) * np);
-    m.extend_from_slice(&sys.a);
+    // (one matrix of nt + 3 columns, column-major), in the basis matrix's
+    // own storage.
+    let mut m = std::mem::take(&mut sys.a);
+    m.reserve_exact(3 * np);
     m.extend_from_slice(&sys.src_u);
     m.extend_from_slice(&sys.src_v);
     m.extend_from_slice(&sys.rhs);
@@ -1150,8 +1157,8 @@ fn solve_from<'a>(
     let k = xi / b;
     let mut last_change = f64::NAN;
     for index in start..LEVELS.len() {
-        let sys = system(index);
-        let seq = sequence(&sys, b, k)?;
+        let mut sys = system(index);
+        let seq = sequence(&mut sys, b, k)?;
         let nt = sys.lev.nt;
         let fine = seq.values[nt - 1];
         // Largest change against N − 1, …, N − DELTA_N (the sequence may
@@ -1225,7 +1232,8 @@ pub fn convergence_sequence(
     let b = half_beam(&a);
     let lev = Level::new(max_terms, points);
     let sys = build(&a, xi / b, &lev);
-    Ok(sequence(&sys, b, xi / b)?.values[NS..].to_vec())
+    let mut sys = sys;
+    Ok(sequence(&mut sys, b, xi / b)?.values[NS..].to_vec())
 }
 
 fn gauss_legendre_n(n: usize) -> Vec<(f64, f64)> {

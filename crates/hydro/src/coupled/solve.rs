@@ -1883,6 +1883,10 @@ fn adaptive_grid<T: GridSample>(
     // equal point sets, so that the estimate compares integers
     let (nc, np) = (T::COEFFICIENTS, T::POTENTIALS);
     let mut geo_reps: Vec<Vec<Vec<(f64, f64)>>> = Vec::new();
+    // per interval (its stencils' nodes and midpoint, bits): the raw
+    // stencil differences of every station (see the loop below)
+    let mut raw_memo: std::collections::HashMap<Vec<u64>, Vec<f64>> =
+        std::collections::HashMap::new();
     let mut geo_ids: IntMap<usize, Vec<usize>> = IntMap::default();
     loop {
         let n = nodes.len();
@@ -1972,56 +1976,80 @@ fn adaptive_grid<T: GridSample>(
             };
             let (wu, su) = value_at(&used, t);
             let (wo, so) = value_at(&other, t);
-            // the estimate is only compared with the tolerance: the scan
-            // stops at the first station beyond it
-            let mut err: f64 = 0.0;
-            for (s, sc) in scale.iter().enumerate() {
-                if err > tolerance {
-                    break;
-                }
-                let f = |w: &[f64], st: &[usize], i: usize| -> f64 {
-                    w.iter()
-                        .zip(st)
-                        .map(|(wk, &k)| wk * nodes[k].1[s].coefficient(i))
-                        .sum()
-                };
-                for (i, &c) in sc.iter().take(nc).enumerate() {
-                    if c > 0.0 {
-                        err = err.max((f(&wu, &su, i) - f(&wo, &so, i)).abs() / c);
+            // The raw differences of the two stencils per station (the
+            // coefficients', and the largest |Δψ|² of each potential: −1
+            // where not compared) depend only on the stencils' nodes, so a
+            // pass reuses those of the intervals it has already seen; they
+            // are normalised by the current scales below, with the same
+            // arithmetic as computing them afresh.
+            let key: Vec<u64> = su
+                .iter()
+                .chain(&so)
+                .map(|&k| nodes[k].0.to_bits())
+                .chain(std::iter::once(t.to_bits()))
+                .collect();
+            let raw = raw_memo.entry(key).or_insert_with(|| {
+                let mut raw = Vec::with_capacity(stations * (nc + np));
+                for s in 0..stations {
+                    let f = |w: &[f64], st: &[usize], i: usize| -> f64 {
+                        w.iter()
+                            .zip(st)
+                            .map(|(wk, &k)| wk * nodes[k].1[s].coefficient(i))
+                            .sum()
+                    };
+                    for i in 0..nc {
+                        raw.push((f(&wu, &su, i) - f(&wo, &so, i)).abs());
+                    }
+                    // potentials: only where every node of both stencils
+                    // shares the point set (refined panels change it at
+                    // short waves)
+                    for i in 0..np {
+                        let g0 = node_geo[su[0]][s * np + i];
+                        let same = g0 != usize::MAX
+                            && su.iter().chain(&so).all(|&k| node_geo[k][s * np + i] == g0);
+                        let pots: Option<Vec<&sections::ContourPotential>> = if same {
+                            su.iter()
+                                .chain(&so)
+                                .map(|&k| nodes[k].1[s].potential(i))
+                                .collect()
+                        } else {
+                            None
+                        };
+                        raw.push(match pots {
+                            Some(pots) => {
+                                let (pu, po) = pots.split_at(su.len());
+                                let m = pots[0].potential_m.len();
+                                let mut worst: f64 = 0.0;
+                                for q in 0..m {
+                                    let mut d = num_complex::Complex64::new(0.0, 0.0);
+                                    for (wk, p) in wu.iter().zip(pu) {
+                                        d += *wk * p.potential_m[q];
+                                    }
+                                    for (wk, p) in wo.iter().zip(po) {
+                                        d -= *wk * p.potential_m[q];
+                                    }
+                                    worst = worst.max(d.norm_sqr());
+                                }
+                                worst
+                            }
+                            None => -1.0,
+                        });
                     }
                 }
-                // potentials: only where every node of both stencils shares
-                // the point set (refined panels change it at short waves)
+                raw
+            });
+            let mut err: f64 = 0.0;
+            for (s, sc) in scale.iter().enumerate() {
+                let r = &raw[s * (nc + np)..(s + 1) * (nc + np)];
+                for (i, &c) in sc.iter().take(nc).enumerate() {
+                    if c > 0.0 {
+                        err = err.max(r[i] / c);
+                    }
+                }
                 for i in 0..np {
-                    let g0 = node_geo[su[0]][s * np + i];
-                    let same = g0 != usize::MAX
-                        && su.iter().chain(&so).all(|&k| node_geo[k][s * np + i] == g0);
-                    let pots: Option<Vec<&sections::ContourPotential>> = if same {
-                        su.iter()
-                            .chain(&so)
-                            .map(|&k| nodes[k].1[s].potential(i))
-                            .collect()
-                    } else {
-                        None
-                    };
-                    if let Some(pots) = pots
-                        && sc[nc + i] > 0.0
-                    {
-                        // (largest |Δψ|²)/(largest |ψ|²), compared as squares
-                        let (pu, po) = pots.split_at(su.len());
-                        let m = pots[0].potential_m.len();
-                        let mut worst: f64 = 0.0;
-                        for q in 0..m {
-                            let mut d = num_complex::Complex64::new(0.0, 0.0);
-                            for (wk, p) in wu.iter().zip(pu) {
-                                d += *wk * p.potential_m[q];
-                            }
-                            for (wk, p) in wo.iter().zip(po) {
-                                d -= *wk * p.potential_m[q];
-                            }
-                            worst = worst.max(d.norm_sqr());
-                        }
-                        err = err.max((worst / sc[nc + i]).sqrt());
+                    // (largest |Δψ|²)/(largest |ψ|²), compared as squares
+                    if r[nc + i] >= 0.0 && sc[nc + i] > 0.0 {
+                        err = err.max((r[nc + i] / sc[nc + i]).sqrt());
                     }
                 }
             }
