@@ -11,7 +11,8 @@
 //! `valgrind --tool=callgrind`; `SEAKEEP_JOB_TOLERANCE=…`: the adaptive
 //! sampling tolerance; `SEAKEEP_JOB_DUMP=file`: the default sweep's complex
 //! heave and pitch of every row written to `file`, full precision, to
-//! compare two builds).
+//! compare two builds; `SEAKEEP_JOB_WHOLE=1`: only the whole job — hull,
+//! model and solve — on one thread, best of 20).
 
 use std::time::Instant;
 
@@ -49,6 +50,29 @@ fn main() {
         .and_then(|t| t.parse().ok())
     {
         options.sampling = SectionSampling::Adaptive { tolerance: t };
+    }
+    if std::env::var_os("SEAKEEP_JOB_WHOLE").is_some() {
+        // the whole job (built-in hull, model, solve) on one thread, best
+        // of the repeats: the figure of issue 9's "< 40 ms CPU on one core"
+        let one = rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build()
+            .expect("one-thread pool");
+        let mut best_whole = f64::INFINITY;
+        for _ in 0..20 {
+            let t = Instant::now();
+            one.install(|| {
+                let h = Hull::wigley(WigleyVariant::III, 41).expect("hull");
+                let m = StripModel::from_hull(&h).expect("model");
+                solve(&m, &provider, &cond, &CoupledOptions::default()).expect("sweep")
+            });
+            best_whole = best_whole.min(t.elapsed().as_secs_f64());
+        }
+        println!(
+            "whole job (hull + model + solve, one thread, best of 20): {:.2} ms",
+            1e3 * best_whole
+        );
+        return;
     }
     let mut best = f64::INFINITY;
     let mut result = None;

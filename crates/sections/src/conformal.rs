@@ -1089,7 +1089,7 @@ impl Problem {
             let mut gy = vec![0.0; nk];
             for (i, &t) in psi.iter().enumerate().take(inner + 1).skip(1) {
                 basis(t, &mut gx, &mut gy);
-                let (_, d, _) = eval(c, t);
+                let d = tangent_from_basis(c, &gx, &gy);
                 let len = d[0].hypot(d[1]);
                 let (tx, ty) = if len > 1e-12 * self.alpha.abs().max(1e-300) {
                     (d[0] / len, d[1] / len)
@@ -1300,6 +1300,22 @@ fn basis(psi: f64, gx: &mut [f64], gy: &mut [f64]) {
         gy[k] = -sm;
         (sm, cm) = (sm * c2 + cm * s2, cm * c2 - sm * s2);
     }
+}
+
+/// dZ/dψ of [`eval`] from the basis values of [`basis`] at the same ψ
+/// (cos and sin of the odd multiples), the same arithmetic bit for bit
+/// (cos((2k−1)ψ) = gx[k], sin((2k−1)ψ) = −gy[k]) without a second
+/// evaluation of the trigonometric functions.
+fn tangent_from_basis(c: &[f64], gx: &[f64], gy: &[f64]) -> [f64; 2] {
+    let (s1, c1) = (gy[0], gx[0]);
+    let mut d = [-c[0] * s1, c[0] * c1];
+    for (k, ck) in c.iter().enumerate().skip(1) {
+        let m = (2 * k - 1) as f64;
+        let (sm, cm) = (-gy[k], gx[k]);
+        d[0] -= m * ck * sm;
+        d[1] -= m * ck * cm;
+    }
+    d
 }
 
 /// Newton steps per point of the angle projection in each iteration (the

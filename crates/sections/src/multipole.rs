@@ -311,10 +311,16 @@ impl MappedMultipole {
             let lev = level(index);
             let a = &self.form.coefficients;
             let (np, nt) = (lev.np, lev.nt);
+            // (2n+1) aₙ once (the same products as forming them per entry)
+            let q: Vec<f64> = a
+                .iter()
+                .enumerate()
+                .map(|(n, &an)| (2 * n + 1) as f64 * an)
+                .collect();
             let combine = |t: &[f64; W]| {
                 let mut acc = t[1];
-                for (n, &an) in a.iter().enumerate() {
-                    acc -= (2 * n + 1) as f64 * an * t[2 + n];
+                for (qn, tn) in q.iter().zip(&t[2..]) {
+                    acc -= qn * tn;
                 }
                 acc
             };
