@@ -941,7 +941,6 @@ pub(crate) fn dot4(a: &[f64], b: &[f64]) -> f64 {
 /// `j..np`) to every column of `rest` (column-major, `np` rows each), four
 /// columns per pass over v. Each column's dot product vᵀc is summed as
 /// [`dot4`] sums it, so the result does not depend on the blocking.
-
 pub(crate) fn reflect_columns(hv: &[f64], beta: f64, rest: &mut [f64], np: usize, j: usize) {
     let len = hv.len();
     let mut r = rest;
