@@ -202,6 +202,7 @@ mod real_ship {
         let hs = Hydrostatics::of(&hull).map_err(failed)?;
         out.scalars.insert("volume_m3".into(), hs.volume_m3);
         out.scalars.insert("gm_t_m".into(), hs.gm_t_m);
+        out.scalars.insert("lcb_m".into(), hs.lcb_m);
         out.extras.insert("kb_m".into(), hs.kb_m);
         out.extras.insert("bm_t_m".into(), hs.bm_t_m);
         out.extras
