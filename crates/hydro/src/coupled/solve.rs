@@ -956,17 +956,6 @@ impl KernelStore {
     }
 }
 
-/// Diffraction quadrature weights (see
-/// [`super::excitation::diffraction_weights`]): they depend only on the
-/// geometry of a potential (points, normals, lengths), k and sin μ, so they
-/// are computed once per distinct geometry and kernel set (sin μ, ω) and
-/// shared between speeds, mirror-twin stations and frequencies (their
-/// factor e^{kz} dl once per geometry and ω); the sums K_D = 2 Σ ψ_j w_j
-/// once per section vector, station and kernel set.
-///
-/// Each section vector met (`Arc<Vec<SectionHydro>>`, kept alive here so
-/// that its address identifies it) gets a geometry id per station, once;
-/// two potentials share an id only when their geometries are exactly equal.
 /// A section vector met by [`DiffractionWeights`] (kept alive) and the
 /// geometry ids of its stations' potentials.
 type KnownSections = (Arc<Vec<SectionHydro>>, Arc<SectionIds>);
@@ -1010,6 +999,17 @@ impl std::hash::Hasher for IntHasher {
 
 type IntMap<K, V> = HashMap<K, V, std::hash::BuildHasherDefault<IntHasher>>;
 
+/// Diffraction quadrature weights (see
+/// [`super::excitation::diffraction_weights`]): they depend only on the
+/// geometry of a potential (points, normals, lengths), k and sin μ, so they
+/// are computed once per distinct geometry and kernel set (sin μ, ω) and
+/// shared between speeds, mirror-twin stations and frequencies (their
+/// factor e^{kz} dl once per geometry and ω); the sums K_D = 2 Σ ψ_j w_j
+/// once per section vector, station and kernel set.
+///
+/// Each section vector met (`Arc<Vec<SectionHydro>>`, kept alive here so
+/// that its address identifies it) gets a geometry id per station, once;
+/// two potentials share an id only when their geometries are exactly equal.
 #[derive(Debug)]
 struct DiffractionWeights {
     classes: Vec<usize>,
