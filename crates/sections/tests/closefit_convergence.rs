@@ -310,6 +310,25 @@ fn near_cusp_lewis_bt3_30_sigma1_14_is_within_tolerance_or_refused() {
     near_cusp_case(3.3012126257549976, 0.9227454441289954, 2.0272135416297443);
 }
 
+/// Known miss, found by the property test below (CI of 2026-12-18): Lewis
+/// form B/T 4.729, σ at 0.906 of its admissible range (a bilge radius far
+/// below the panel length), ξ = 3.540. The converged close-fit accepts
+/// 80 graded panels without a lid (level change 6.5e-4 in C, 3.6e-4 in Ā,
+/// the rigid lid agreeing within 2.7e-4; the 40-panel solve turns by 60° in
+/// one panel, taken as corner-like) with C 1.5108, Ā 0.08380 against the
+/// multipole's 1.5082, 0.08555: Ā 2.05 % low, 1.026 times the 2 %
+/// tolerance. The Richardson pair underestimates the error where the bilge
+/// is a near-corner but the contour is smooth; not fixed yet (a stricter
+/// corner-like rule would refine such sections, and move every close-fit
+/// result with knuckles), so the case is kept here, ignored, with its
+/// numbers; `cargo test -p sections --test closefit_convergence -- --ignored`
+/// shows it.
+#[test]
+#[ignore = "known miss: close-fit accepts A-bar 2.05 % low at a near-corner bilge (tolerance 2 %)"]
+fn near_corner_lewis_bt4_73_xi3_54_known_miss() {
+    near_cusp_case(4.7289079581527185, 0.9062713587589217, 3.539873008772523);
+}
+
 // Lewis forms over named physical ranges for the property test.
 const BEAM_OVER_DRAUGHT: RangeInclusive<f64> = 0.5..=5.0;
 /// Position of σ = A/(BT) inside the admissible range of the Lewis form.
