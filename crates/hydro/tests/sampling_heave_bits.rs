@@ -35,6 +35,10 @@
 //! (`SEAKEEP_JOB_DUMP`) moved by at most 6.8e-16 absolute, 2.7e-16 of the
 //! largest heave or pitch of the sweep (2.6e-14 relative on a beam-seas
 //! pitch 5e-4 of that largest one).
+//!
+//! Re-recorded when the conformal fit's normal equations took the
+//! multipole's `dot4` instead of a near-copy that summed its remainder
+//! apart: the issue 9 job moved by at most 3.5e-12.
 
 use hydro::coupled::*;
 use hydro::{Hull, WigleyVariant};
@@ -95,8 +99,8 @@ fn heave_sampling_results_are_unchanged_bit_for_bit() {
 }
 
 const EXPECTED: [u64; 4] = [
-    0x8d580d05b54ed6e0,
-    0xa7f36fd6a92809cb,
-    0x1e1fada738015e4f,
-    0x04f80d957a786e12,
+    0xd63de133ac754a1b,
+    0x94a961a151e7f14c,
+    0x9d324360265d72bd,
+    0x03f29a7858fb1960,
 ];

@@ -195,6 +195,7 @@
 
 use std::f64::consts::FRAC_PI_2;
 
+use crate::multipole::dot4;
 use crate::{LewisForm, SectionError};
 
 /// Largest number of mapping coefficients a_1 … a_{2N−1} a form may have.
@@ -1114,7 +1115,7 @@ impl Problem {
             let ata = gram(&a);
             let atb = nalgebra::DVector::from_iterator(
                 free,
-                (0..free).map(|p| dot(a.column(p).as_slice(), rhs.as_slice())),
+                (0..free).map(|p| dot4(a.column(p).as_slice(), rhs.as_slice())),
             );
             let x = match nalgebra::linalg::Cholesky::new(ata) {
                 Some(ch) if ch.l_dirty().diagonal().iter().all(|d| *d > 1e-8) => ch.solve(&atb),
@@ -1257,29 +1258,15 @@ impl Problem {
     }
 }
 
-/// Σ aᵢbᵢ with four partial sums (lanes of the same index mod 4), so that
-/// the loop vectorises.
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    let mut acc = [0.0; 4];
-    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
-    let (ra, rb) = (ca.remainder(), cb.remainder());
-    for (x, y) in ca.zip(cb) {
-        for l in 0..4 {
-            acc[l] += x[l] * y[l];
-        }
-    }
-    let tail: f64 = ra.iter().zip(rb).map(|(x, y)| x * y).sum();
-    (acc[0] + acc[2]) + (acc[1] + acc[3]) + tail
-}
-
-/// AᵀA of a (column-major) matrix by column dot products ([`dot`]),
+/// AᵀA of a (column-major) matrix by column dot products
+/// ([`crate::multipole::dot4`]),
 /// symmetric by construction.
 fn gram(a: &nalgebra::DMatrix<f64>) -> nalgebra::DMatrix<f64> {
     let n = a.ncols();
     let mut g = nalgebra::DMatrix::<f64>::zeros(n, n);
     for p in 0..n {
         for q in p..n {
-            let v = dot(a.column(p).as_slice(), a.column(q).as_slice());
+            let v = dot4(a.column(p).as_slice(), a.column(q).as_slice());
             g[(p, q)] = v;
             g[(q, p)] = v;
         }
